@@ -1,0 +1,9 @@
+// Placeholder until the command lands.
+#include <cstdio>
+
+#include "commands.h"
+
+int cmd_render(int, char**) {
+  std::fprintf(stderr, "nusselt: this command is not built yet\n");
+  return 1;
+}

@@ -1,0 +1,237 @@
+// Geometry of a spherical cap projected onto the tangent plane (math.md §2-4).
+// Set-up happens once per (shading point, light); everything the per-sample path needs is
+// stored here, and the configuration is decided here, once.
+#pragma once
+#include <cmath>
+
+#include "config.h"
+#include "detail/stable_math.h"
+
+namespace nusselt {
+
+// What the visible part of the cap projects to.
+enum class Configuration : unsigned char {
+  invalid,      // bad input: see Status
+  invisible,    // beta <= -alpha (or alpha = 0): nothing above the horizon
+  ellipse,      // beta >= alpha: the whole ellipse
+  ellipse_lune, // 0 <= beta < alpha: ellipse plus lune
+  lune,         // -alpha < beta < 0: lune minus ellipse
+  inside,       // shading point inside or on the sphere: the whole hemisphere (unit disk)
+};
+
+NUSSELT_HOST_DEVICE inline const char* configuration_name(Configuration c) {
+  switch (c) {
+  case Configuration::invalid: return "invalid";
+  case Configuration::invisible: return "invisible";
+  case Configuration::ellipse: return "ellipse";
+  case Configuration::ellipse_lune: return "ellipse_lune";
+  case Configuration::lune: return "lune";
+  case Configuration::inside: return "inside";
+  }
+  return "invalid";
+}
+
+// Why a set-up was refused (Configuration::invalid). The sampling path never fails.
+enum class Status : unsigned char {
+  ok,
+  not_finite,          // a NaN or infinite input
+  alpha_out_of_range,  // alpha outside [0, pi/2]
+  beta_out_of_range,   // beta outside [-pi/2, pi/2]
+  nonpositive_radius,  // sphere radius <= 0 or angular radius <= 0
+  degenerate_normal,   // zero-length normal
+  degenerate_direction // zero-length direction to a distant light
+};
+
+NUSSELT_HOST_DEVICE inline const char* status_message(Status s) {
+  switch (s) {
+  case Status::ok: return "ok";
+  case Status::not_finite: return "input is NaN or infinite";
+  case Status::alpha_out_of_range: return "alpha (cap half-angle) must be in [0, pi/2]";
+  case Status::beta_out_of_range: return "beta (elevation of the cap centre) must be in [-pi/2, pi/2]";
+  case Status::nonpositive_radius: return "radius must be positive";
+  case Status::degenerate_normal: return "normal has zero length";
+  case Status::degenerate_direction: return "light direction has zero length";
+  }
+  return "unknown error";
+}
+
+// Plane quantities (math.md §3-4), with the offsets that keep small caps exact:
+// eps = 1 - xe and kappa = eps - ax never come from a subtraction of nearly equal numbers.
+struct CapGeometry {
+  Configuration config = Configuration::invalid;
+  double alpha = 0, beta = 0;
+  double sin_alpha = 0, cos_alpha = 1, sin_beta = 0, cos_beta = 1, abs_sin_beta = 0;
+  double one_minus_cos_alpha = 0; // 2 sin^2(alpha/2)
+  double xe = 0;                  // ellipse centre x = cos(alpha) cos(beta)
+  double eps = 1;                 // 1 - xe
+  double one_minus_xe2 = 0;       // 1 - xe^2
+  double ax = 0, ay = 0;          // semi-axes
+  double kappa = 0;               // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
+  double xl = 0, yl = 0;          // tangency point of ellipse and unit circle
+  double phi_l = 0;               // its polar angle about the ellipse centre
+  double psi_l = 0;               // its polar angle about the origin
+  double half_ellipse = 0;        // E: half the (visible) ellipse area
+  double half_lune = 0;           // L: half the lune area
+  double parallel_switch = 0;     // ellipse+lune: area of the band 0 <= y <= yl (upper half)
+  double radial_switch = 0;       // ellipse+lune: sector area up to phi_l
+  double projected_solid_angle = 0; // F = 2 (E + L)
+  double solid_angle = 0;           // 2 pi (1 - cos alpha)
+
+  NUSSELT_HOST_DEVICE bool visible() const {
+    return config != Configuration::invalid && config != Configuration::invisible;
+  }
+};
+
+namespace detail {
+
+// Horizontal half-width of the ellipse at height |y| <= ay.
+NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, double y) {
+  const double v = y / g.ay;
+  return g.ax * ::sqrt(::fmax(0.0, (1 - v) * (1 + v)));
+}
+
+// Gap between the ellipse's right arc and the unit circle at height y:
+// w = kappa - g(y) + ax (1 - sqrt(1 - y^2/ay^2)). The lune width when y <= yl.
+NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y) {
+  const double v = ::fmin(1.0, y / g.ay);
+  return g.kappa - circle_gap(y) + g.ax * circle_gap(v);
+}
+
+// ApE(y) = ax ay I(y/ay, 1): area between x = xe and the ellipse's right arc, heights 0..y.
+NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, double y) {
+  const double phi = ::asin(::fmin(1.0, y / g.ay));
+  return g.ax * g.ay * (2 * phi + ::sin(2 * phi)) / 4;
+}
+
+// ApC(y) = eps y - G(y): area between x = xe and the unit circle, heights 0..y.
+NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double y) {
+  return g.eps * y - circle_gap_area(y);
+}
+
+// ApC(y) - ApE(y) = kappa y - G(y) + ax ay G(y/ay): area between the ellipse's right arc
+// and the circle, heights 0..y, written without the cancellation of the difference.
+NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
+  const double v = ::fmin(1.0, y / g.ay);
+  return g.kappa * y - circle_gap_area(y) + g.ax * g.ay * circle_gap_area(v);
+}
+
+// ArC expressed through psi, the polar angle about the origin of the circle point:
+// ArC = (psi - xe sin psi)/2 = ((psi - sin psi) + eps sin psi)/2 (Kepler's equation).
+NUSSELT_HOST_DEVICE inline double circle_sector_area_psi(const CapGeometry& g, double psi,
+                                                         double sin_psi) {
+  return (x_minus_sin(psi) + g.eps * sin_psi) / 2;
+}
+
+// Distance from the ellipse centre to the unit circle along angle theta:
+// r_c = (1 - xe^2) / (sqrt(1 - xe^2 sin^2) + xe cos)  (no cancellation for xe -> 1).
+NUSSELT_HOST_DEVICE inline double circle_radius(const CapGeometry& g, double cos_t) {
+  const double disc = g.one_minus_xe2 + g.xe * g.xe * cos_t * cos_t; // 1 - xe^2 sin^2
+  const double root = ::sqrt(disc);
+  return cos_t >= 0 ? g.one_minus_xe2 / (root + g.xe * cos_t) : root - g.xe * cos_t;
+}
+
+// Distance from the ellipse centre to the ellipse along angle theta:
+// r_e = ax / sqrt(cos^2 + sin^2(beta) sin^2).
+NUSSELT_HOST_DEVICE inline double ellipse_radius(const CapGeometry& g, double sin_t, double cos_t) {
+  return g.ax / ::sqrt(cos_t * cos_t + g.abs_sin_beta * g.abs_sin_beta * sin_t * sin_t);
+}
+
+// ArC(theta): sector area from the ellipse centre to the circle, angles 0..theta.
+NUSSELT_HOST_DEVICE inline double circle_sector_area(const CapGeometry& g, double sin_t,
+                                                     double cos_t) {
+  const double rc = circle_radius(g, cos_t);
+  const double sin_psi = rc * sin_t;
+  const double psi = ::atan2(sin_psi, g.xe + rc * cos_t);
+  return circle_sector_area_psi(g, psi, sin_psi);
+}
+
+// ArE(theta) = (ax ay / 2) atan(|sin beta| tan theta), for theta in [0, pi/2].
+NUSSELT_HOST_DEVICE inline double ellipse_sector_area(const CapGeometry& g, double sin_t,
+                                                      double cos_t) {
+  return g.ax * g.ay / 2 * ::atan2(g.abs_sin_beta * sin_t, cos_t);
+}
+
+} // namespace detail
+
+// Set-up from the local angles: alpha = cap half-angle, beta = elevation of the cap centre
+// above the tangent plane. Invalid input gives Configuration::invalid and a Status.
+NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double beta,
+                                                         Status* status = nullptr) {
+  using namespace detail;
+  CapGeometry g;
+  Status st = Status::ok;
+  if (!is_finite(alpha) || !is_finite(beta))
+    st = Status::not_finite;
+  else if (!(alpha >= 0 && alpha <= kHalfPi))
+    st = Status::alpha_out_of_range;
+  else if (!(beta >= -kHalfPi && beta <= kHalfPi))
+    st = Status::beta_out_of_range;
+  if (status) *status = st;
+  if (st != Status::ok) return g;
+
+  g.alpha = alpha;
+  g.beta = beta;
+  g.sin_alpha = ::sin(alpha);
+  g.cos_alpha = ::cos(alpha);
+  g.sin_beta = ::sin(beta);
+  g.cos_beta = ::cos(beta);
+  g.abs_sin_beta = ::fabs(g.sin_beta);
+  g.one_minus_cos_alpha = one_minus_cos(alpha);
+  g.solid_angle = kTwoPi * g.one_minus_cos_alpha;
+  if (alpha == 0 || beta <= -alpha) {
+    g.config = Configuration::invisible;
+    return g;
+  }
+  g.xe = g.cos_alpha * g.cos_beta;
+  g.eps = g.one_minus_cos_alpha + g.cos_alpha * one_minus_cos(beta);
+  g.one_minus_xe2 = g.eps * (2 - g.eps);
+  g.ax = g.sin_alpha * g.abs_sin_beta;
+  g.ay = g.sin_alpha;
+  g.kappa = one_minus_cos(alpha - ::fabs(beta));
+  if (beta >= alpha) {
+    g.config = Configuration::ellipse;
+    g.half_ellipse = kPi * g.ax * g.ay / 2;
+    g.projected_solid_angle = 2 * g.half_ellipse;
+    return g;
+  }
+  // Partial visibility: the ellipse touches the unit circle at (xl, +-yl).
+  g.config = beta >= 0 ? Configuration::ellipse_lune : Configuration::lune;
+  g.xl = g.cos_alpha / g.cos_beta;
+  g.yl = ::fmin(g.ay, ::sqrt(::sin(alpha - beta) * ::sin(alpha + beta)) / g.cos_beta);
+  const double dxl = g.cos_alpha * g.sin_beta * g.sin_beta / g.cos_beta; // xl - xe
+  g.phi_l = ::atan2(g.yl, dxl);
+  g.psi_l = ::atan2(g.yl, g.xl);
+  g.half_lune = lune_sweep_area(g, g.yl);
+  if (g.config == Configuration::ellipse_lune) {
+    g.half_ellipse = kPi * g.ax * g.ay / 2;
+    g.parallel_switch = circle_sweep_area(g, g.yl) + ellipse_sweep_area(g, g.yl);
+    g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
+  }
+  g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
+  return g;
+}
+
+// The unit disk (cosine-weighted hemisphere): the policy for a point inside the sphere.
+NUSSELT_HOST_DEVICE inline CapGeometry make_inside_geometry() {
+  CapGeometry g;
+  g.config = Configuration::inside;
+  g.alpha = kPi; // the "cap" is the whole sphere of directions
+  g.beta = kHalfPi;
+  g.sin_alpha = 0;
+  g.cos_alpha = -1;
+  g.sin_beta = 1;
+  g.cos_beta = 0;
+  g.abs_sin_beta = 1;
+  g.one_minus_cos_alpha = 2;
+  g.solid_angle = 4 * kPi;
+  g.xe = 0;
+  g.eps = 1;
+  g.one_minus_xe2 = 1;
+  g.ax = g.ay = 1;
+  g.kappa = 0;
+  g.half_ellipse = kPi / 2;
+  g.projected_solid_angle = kPi;
+  return g;
+}
+
+} // namespace nusselt

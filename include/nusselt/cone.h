@@ -1,0 +1,37 @@
+// The solid-angle baseline: uniform sampling of a cone of directions (pbrt-v4 style warp,
+// its pdf and its inverse side by side). Frame: z = cone axis.
+#pragma once
+#include <cmath>
+
+#include "config.h"
+#include "vec.h"
+
+namespace nusselt {
+
+// u in [0,1)^2 -> direction in the cone of half-angle alpha about +z, given
+// one_minus_cos = 1 - cos(alpha) = 2 sin^2(alpha/2) (exact for tiny cones).
+NUSSELT_HOST_DEVICE inline Vec3<double> sample_uniform_cone(double u0, double u1,
+                                                           double one_minus_cos) {
+  const double h = u0 * one_minus_cos;                   // 1 - cos(gamma)
+  const double sin_g = ::sqrt(::fmax(0.0, h * (2 - h))); // sin(gamma) from 1 - cos
+  const double phi = kTwoPi * u1;
+  return {sin_g * ::cos(phi), sin_g * ::sin(phi), 1 - h};
+}
+
+// pdf with respect to solid angle: 1 / (2 pi (1 - cos alpha)).
+NUSSELT_HOST_DEVICE inline double uniform_cone_pdf(double one_minus_cos) {
+  return 1 / (kTwoPi * one_minus_cos);
+}
+
+// Inverse of sample_uniform_cone for a unit direction w inside the cone.
+NUSSELT_HOST_DEVICE inline Vec2<double> invert_uniform_cone_sample(Vec3<double> w,
+                                                                   double one_minus_cos) {
+  const double h = w.z > 0 ? (w.x * w.x + w.y * w.y) / (1 + w.z) : 1 - w.z; // 1 - cos(gamma)
+  double phi = ::atan2(w.y, w.x);
+  if (phi < 0) phi += kTwoPi;
+  const double u0 = ::fmin(1.0, h / one_minus_cos);
+  const double u1 = ::fmin(phi / kTwoPi, 1.0);
+  return {u0, u1};
+}
+
+} // namespace nusselt

@@ -1,0 +1,34 @@
+// Nusselt core: compile-time configuration shared by every header.
+#pragma once
+
+// Every core function is callable from host and CUDA device code.
+#if defined(__CUDACC__)
+#define NUSSELT_HOST_DEVICE __host__ __device__
+#else
+#define NUSSELT_HOST_DEVICE
+#endif
+
+#define NUSSELT_VERSION_MAJOR 0
+#define NUSSELT_VERSION_MINOR 1
+#define NUSSELT_VERSION_PATCH 0
+
+#include <cmath>
+
+namespace nusselt {
+
+// Finite (not NaN, not infinite), on host and device.
+NUSSELT_HOST_DEVICE inline bool is_finite(double x) {
+#if defined(__CUDA_ARCH__)
+  return isfinite(x);
+#else
+  return std::isfinite(x);
+#endif
+}
+
+// pi and friends in double; every internal computation of the core is in double (see
+// docs/numerics.md: the float API rounds exact double results).
+constexpr double kPi = 3.14159265358979323846264338327950288;
+constexpr double kHalfPi = kPi / 2;
+constexpr double kTwoPi = 2 * kPi;
+constexpr double kInvPi = 1 / kPi;
+} // namespace nusselt

@@ -1,0 +1,92 @@
+// Cancellation-free building blocks of the sweep areas (docs/numerics.md, math.md §8).
+// All in double: the core computes in double whatever the API type (config.h).
+#pragma once
+#include <cmath>
+
+#include "../config.h"
+
+namespace nusselt {
+namespace detail {
+
+NUSSELT_HOST_DEVICE constexpr double sqr(double x) { return x * x; }
+
+// 1 - cos(x) = 2 sin^2(x/2), exact for tiny x (pbrt's small-angle trap).
+NUSSELT_HOST_DEVICE inline double one_minus_cos(double x) {
+  const double h = ::sin(x / 2);
+  return 2 * h * h;
+}
+
+// x - sin(x). Below |x| = 1 the Taylor series  x^3/3! - x^5/5! + ... - x^19/19!
+// (truncation < 1e-17 relative); above it the direct difference loses < 3 bits.
+NUSSELT_HOST_DEVICE inline double x_minus_sin(double x) {
+  const double a = ::fabs(x);
+  if (a >= 1) return x - ::sin(x);
+  const double x2 = x * x;
+  // 1/(2k+1)! for k = 1..9, alternating signs, Horner in x^2.
+  double p = 1.0 / 121645100408832000.0; // 1/19!
+  p = 1.0 / 355687428096000.0 - x2 * p;  // 1/17!
+  p = 1.0 / 1307674368000.0 - x2 * p;    // 1/15!
+  p = 1.0 / 6227020800.0 - x2 * p;       // 1/13!
+  p = 1.0 / 39916800.0 - x2 * p;         // 1/11!
+  p = 1.0 / 362880.0 - x2 * p;           // 1/9!
+  p = 1.0 / 5040.0 - x2 * p;             // 1/7!
+  p = 1.0 / 120.0 - x2 * p;              // 1/5!
+  p = 1.0 / 6.0 - x2 * p;                // 1/3!
+  return x * x2 * p;
+}
+
+// g(y) = 1 - sqrt(1 - y^2): gap between x = 1 and the unit circle at height y.
+NUSSELT_HOST_DEVICE inline double circle_gap(double y) {
+  return y * y / (1 + ::sqrt((1 - y) * (1 + y)));
+}
+
+// G(y) = \int_0^y (1 - sqrt(1 - t^2)) dt, the area between x = 1 and the unit circle.
+// With y = sin(phi): G = (2 phi - sin 2phi)/4 - (phi - sin phi); both terms ~ phi^3, no
+// catastrophic cancellation (the closed form y - (y sqrt(1-y^2) + asin y)/2 has it).
+NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
+  const double phi = ::asin(y);
+  return x_minus_sin(2 * phi) / 4 - x_minus_sin(phi);
+}
+
+// Result of a one-dimensional inversion, with the work it took (tests bound it).
+struct Solve {
+  double x;
+  int iterations;
+};
+
+constexpr int kMaxSolveIterations = 100;
+
+// Solve f(x) = target for an increasing f on [lo, hi] with Newton's method inside a
+// bracket that shrinks at every step; a step leaving the bracket is replaced by
+// bisection, so it cannot cycle. Stops when the step is below 2 ulp of x: the result is
+// at double precision, not at a tolerance. fn(x, &dfdx) returns f(x).
+template <class Fn>
+NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, double lo, double hi,
+                                                  double x) {
+  if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
+  for (int i = 1; i <= kMaxSolveIterations; ++i) {
+    double d = 0;
+    const double r = fn(x, &d) - target;
+    if (r == 0) return {x, i};
+    if (r < 0)
+      lo = x;
+    else
+      hi = x;
+    double xn = x - r / d;
+    // Converged: the Newton step is below 8 ulp (the result is then at rounding level).
+    if (::fabs(xn - x) <= 8 * 2.220446049250313e-16 * ::fabs(x)) return {::fmin(hi, ::fmax(lo, xn)), i};
+    if (!(xn > lo && xn < hi)) xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
+    if (!(hi - lo > 8 * 2.220446049250313e-16 * ::fabs(xn))) return {xn, i}; // bracket closed
+    x = xn;
+  }
+  return {x, kMaxSolveIterations};
+}
+
+// Real root of t^3 + p t + q = 0 for p > 0 (monotone cubic), the stable hyperbolic form.
+NUSSELT_HOST_DEVICE inline double monotone_cubic_root(double p, double q) {
+  const double s = ::sqrt(p / 3);
+  return -2 * s * ::sinh(::asinh(1.5 * q / (p * s)) / 3);
+}
+
+} // namespace detail
+} // namespace nusselt

@@ -1,0 +1,150 @@
+// The parallel map (math.md §5): a horizontal line sweeps the region upward; t picks the
+// height that splits off the right area, s the position along the chord.
+#pragma once
+#include <cmath>
+
+#include "plane_point.h"
+
+namespace nusselt {
+namespace detail {
+
+// sin and cos of phi, the solution of 2 phi + sin 2 phi = c in [0, pi/2]; c_comp = pi - c,
+// passed separately so that c -> pi loses nothing. This is the ellipse band equation:
+// 2 ApE(ay sin phi) = (ax ay / 2)(2 phi + sin 2 phi).
+struct BandAngle {
+  double sin_phi, cos_phi;
+  int iterations;
+};
+
+NUSSELT_HOST_DEVICE inline BandAngle solve_ellipse_band(double c, double c_comp) {
+  if (c <= kHalfPi + 1) {
+    // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2]. Guess from w + sin w ~ 2w - w^3/6.
+    const double w0 = c / 2 + c * c * c / 96;
+    const Solve r = solve_increasing(
+        [c](double w, double* d) {
+          *d = 1 + ::cos(w);
+          (void)c;
+          return w + ::sin(w);
+        },
+        c, 0.0, kHalfPi, w0);
+    return {::sin(r.x / 2), ::cos(r.x / 2), r.iterations};
+  }
+  // Near the top use v = pi - w:  v - sin v = pi - c, a cube root at v = 0.
+  const double m = c_comp;
+  const Solve r = solve_increasing(
+      [](double v, double* d) {
+        *d = one_minus_cos(v);
+        return x_minus_sin(v);
+      },
+      m, 0.0, kHalfPi, ::cbrt(6 * m));
+  return {::cos(r.x / 2), ::sin(r.x / 2), r.iterations}; // phi = (pi - v)/2
+}
+
+} // namespace detail
+
+namespace detail {
+
+// Upper band of the ellipse, where the sweep area is 2 ApE(y) + L and the chord spans the
+// whole ellipse: the ellipse case, the inside case, and ellipse+lune above y = yl.
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
+                                                            double area, double u_comp, int* it) {
+  const double c = 2 * (area - g.half_lune) / (g.ax * g.ay);
+  const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c
+  const BandAngle b = solve_ellipse_band(c, c_comp);
+  *it = b.iterations;
+  const double half = g.ax * b.cos_phi;
+  const double y = g.ay * b.sin_phi;
+  return {(2 * s - 1) * half, y, 2 * (1 - s) * half + ellipse_circle_gap(g, y)};
+}
+
+// Ellipse+lune below y = yl: chord from the ellipse's left arc to the circle.
+NUSSELT_HOST_DEVICE inline double lower_band_width(const CapGeometry& g, double y) {
+  return (g.eps - circle_gap(y)) + ellipse_half_width(g, y);
+}
+
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_lower_band(const CapGeometry& g, double s,
+                                                          double area, int* it) {
+  const Solve r = solve_increasing(
+      [&g](double y, double* d) {
+        *d = lower_band_width(g, y);
+        return circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
+      },
+      area, 0.0, g.yl, g.yl * area / g.parallel_switch);
+  *it = r.iterations;
+  const double width = lower_band_width(g, r.x);
+  return {-ellipse_half_width(g, r.x) + s * width, r.x, (1 - s) * width};
+}
+
+// Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
+// Guess: the area of a triangle of base yl, u = 1 - (1 - y/yl)^2.
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_lune(const CapGeometry& g, double s, double area,
+                                                    double u_comp, int* it) {
+  const Solve r = solve_increasing(
+      [&g](double y, double* d) {
+        *d = ellipse_circle_gap(g, y);
+        return lune_sweep_area(g, y);
+      },
+      area, 0.0, g.yl, g.yl * (1 - ::sqrt(u_comp)));
+  *it = r.iterations;
+  const double width = ::fmax(0.0, ellipse_circle_gap(g, r.x));
+  return {ellipse_half_width(g, r.x) + s * width, r.x, (1 - s) * width};
+}
+
+} // namespace detail
+
+// (s, t) in [0,1]^2 -> point of the projected region, uniformly (Jacobian F).
+// t < 1/2 maps to y < 0; u = |2t - 1| sweeps the upper half. iterations, if given,
+// receives the steps the one-dimensional inversion took.
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_map(const CapGeometry& g, double s, double t,
+                                                   int* iterations = nullptr) {
+  using namespace detail;
+  const double u = ::fabs(2 * t - 1);
+  const double u_comp = 2 * ::fmin(t, 1 - t); // 1 - u without cancellation
+  const double area = u * (g.projected_solid_angle / 2);
+  int it = 0;
+  PlanePoint p{0, 0, 0};
+  switch (g.config) {
+  case Configuration::ellipse:
+  case Configuration::inside: p = parallel_ellipse_band(g, s, area, u_comp, &it); break;
+  case Configuration::ellipse_lune:
+    p = area > g.parallel_switch && g.half_ellipse > 0
+            ? parallel_ellipse_band(g, s, area, u_comp, &it)
+            : parallel_lower_band(g, s, area, &it);
+    break;
+  case Configuration::lune: p = parallel_lune(g, s, area, u_comp, &it); break;
+  default: break;
+  }
+  if (iterations) *iterations = it;
+  if (t < 0.5) p.y = -p.y;
+  return p;
+}
+
+// Inverse of parallel_map for a point of the region: (s, t) in [0, 1]^2.
+NUSSELT_HOST_DEVICE inline Vec2<double> parallel_map_inverse(const CapGeometry& g, PlanePoint p) {
+  using namespace detail;
+  const double y = ::fabs(p.y);
+  double area = 0, xmin = 0, width = 0;
+  const bool band = g.config == Configuration::ellipse || g.config == Configuration::inside ||
+                    (g.config == Configuration::ellipse_lune && y > g.yl && g.half_ellipse > 0);
+  if (band) {
+    const double half = ellipse_half_width(g, y);
+    area = 2 * ellipse_sweep_area(g, y) + g.half_lune;
+    xmin = -half;
+    width = 2 * half;
+  } else if (g.config == Configuration::ellipse_lune) {
+    area = circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
+    xmin = -ellipse_half_width(g, y);
+    width = lower_band_width(g, y);
+  } else if (g.config == Configuration::lune) {
+    area = lune_sweep_area(g, y);
+    xmin = ellipse_half_width(g, y);
+    width = ellipse_circle_gap(g, y);
+  } else {
+    return {0.5, 0.5};
+  }
+  const double u = ::fmin(1.0, area / (g.projected_solid_angle / 2));
+  const double s = width > 0 ? ::fmin(1.0, ::fmax(0.0, (p.dx - xmin) / width)) : 0.5;
+  return {s, p.y < 0 ? (1 - u) / 2 : (1 + u) / 2};
+}
+
+} // namespace nusselt

@@ -1,0 +1,209 @@
+// ProjectedCap: the renderer-facing object. Set up once per (shading point, light), then
+// draw directions with the parallel or radial map (density cos(theta) / F, the projected
+// solid angle) or with the uniform-cone baseline (density 1 / solid angle).
+#pragma once
+#include <cmath>
+
+#include "cap_geometry.h"
+#include "cone.h"
+#include "parallel_map.h"
+#include "radial_map.h"
+#include "vec.h"
+
+namespace nusselt {
+
+enum class Map : unsigned char {
+  cone,     // uniform in solid angle (the baseline)
+  parallel, // projected solid angle, parallel map
+  radial,   // projected solid angle, radial map
+};
+
+NUSSELT_HOST_DEVICE inline const char* map_name(Map m) {
+  return m == Map::cone ? "cone" : m == Map::parallel ? "parallel" : "radial";
+}
+
+template <class T>
+struct DirectionSample {
+  Vec3<T> direction; // unit direction, world space (the local frame for ProjectedCap::local)
+  Vec3<T> local;     // the same in the local frame: z = normal, x towards the cap centre
+  T pdf;             // with respect to solid angle; 0 when the cap is empty
+};
+
+// Orthonormal frame: z = shading normal, x towards the projection of the cap centre.
+struct Frame {
+  Vec3<double> x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  NUSSELT_HOST_DEVICE Vec3<double> to_world(Vec3<double> v) const {
+    return v.x * x + v.y * y + v.z * z;
+  }
+  NUSSELT_HOST_DEVICE Vec3<double> to_local(Vec3<double> v) const {
+    return {dot(v, x), dot(v, y), dot(v, z)};
+  }
+};
+
+namespace detail {
+// Any unit vector orthogonal to unit n (Duff et al. 2017, branch on the sign of n.z).
+NUSSELT_HOST_DEVICE inline Vec3<double> any_orthonormal(Vec3<double> n) {
+  const double sign = n.z >= 0 ? 1.0 : -1.0;
+  const double a = -1 / (sign + n.z);
+  return {1 + sign * n.x * n.x * a, sign * n.x * n.y * a, -sign * n.x};
+}
+} // namespace detail
+
+// T is the API type (float or double). All set-up and sampling arithmetic is done in
+// double and rounded once at the end, so float results are the correctly computed ones
+// (docs/numerics.md measures what this costs).
+template <class T>
+class ProjectedCap {
+public:
+  // Local frame: alpha = half-angle, beta = elevation of the cap centre, in radians.
+  NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta) {
+    ProjectedCap c;
+    c.geo_ = make_cap_geometry(double(alpha), double(beta), &c.status_);
+    return c;
+  }
+
+  // A sphere light (centre, radius) seen from point p with unit normal n. A point inside
+  // or on the sphere gets Configuration::inside: cosine-weighted hemisphere sampling.
+  NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n) {
+    ProjectedCap c;
+    const Vec3<double> cd = vec_cast<double>(center), pd = vec_cast<double>(p);
+    const double r = double(radius);
+    if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) return c.fail(Status::not_finite);
+    if (!(r > 0)) return c.fail(Status::nonpositive_radius);
+    if (!c.set_normal(n)) return c;
+    const Vec3<double> v = cd - pd;
+    const double d = length(v);
+    if (d <= r) {
+      c.geo_ = make_inside_geometry();
+      c.frame_.x = detail::any_orthonormal(c.frame_.z);
+      c.frame_.y = cross(c.frame_.z, c.frame_.x);
+      return c;
+    }
+    // alpha = asin(r/d) via atan2, exact near pi/2: cos(alpha) d = sqrt((d - r)(d + r)).
+    const double alpha = ::atan2(r, ::sqrt((d - r) * (d + r)));
+    c.set_direction((1 / d) * v, alpha);
+    return c;
+  }
+
+  // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
+  NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n) {
+    ProjectedCap c;
+    const Vec3<double> dd = vec_cast<double>(dir);
+    const double a = double(angular_radius);
+    if (!is_finite(dd) || !is_finite(a)) return c.fail(Status::not_finite);
+    if (!(a > 0)) return c.fail(Status::nonpositive_radius);
+    if (!(a <= kHalfPi)) return c.fail(Status::alpha_out_of_range);
+    const double len = length(dd);
+    if (!(len > 0)) return c.fail(Status::degenerate_direction);
+    if (!c.set_normal(n)) return c;
+    c.set_direction((1 / len) * dd, a);
+    return c;
+  }
+
+  NUSSELT_HOST_DEVICE Status status() const { return status_; }
+  NUSSELT_HOST_DEVICE bool valid() const { return status_ == Status::ok; }
+  NUSSELT_HOST_DEVICE Configuration configuration() const { return geo_.config; }
+  // Nothing to sample: invalid input, or the light is entirely below the horizon.
+  NUSSELT_HOST_DEVICE bool empty() const { return !geo_.visible(); }
+  NUSSELT_HOST_DEVICE T projected_solid_angle() const { return T(geo_.projected_solid_angle); }
+  NUSSELT_HOST_DEVICE T solid_angle() const { return T(geo_.solid_angle); }
+  NUSSELT_HOST_DEVICE const CapGeometry& geometry() const { return geo_; }
+  NUSSELT_HOST_DEVICE const Frame& frame() const { return frame_; }
+
+  // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
+  // pdf 0. Projected maps: pdf = cos(theta) / F, so Le f cos / pdf = Le f F.
+  NUSSELT_HOST_DEVICE DirectionSample<T> sample(Map map, Vec2<T> u, int* iterations = nullptr) const {
+    Vec3<double> w{0, 0, 1};
+    double pdf = 0;
+    if (iterations) *iterations = 0;
+    if (!empty()) {
+      const double s = double(u.x), t = double(u.y);
+      if (map == Map::cone) {
+        w = cone_to_local(sample_uniform_cone(s, t, geo_.one_minus_cos_alpha));
+        pdf = uniform_cone_pdf(geo_.one_minus_cos_alpha);
+      } else {
+        const PlanePoint pp = map == Map::parallel ? parallel_map(geo_, s, t, iterations)
+                                                   : radial_map(geo_, s, t, iterations);
+        w = plane_to_direction(geo_, pp);
+        pdf = w.z / geo_.projected_solid_angle;
+      }
+    }
+    return {vec_cast<T>(frame_.to_world(w)), vec_cast<T>(w), T(pdf)};
+  }
+
+  // Solid-angle pdf of world direction w (unit) under the given strategy: 0 outside the
+  // cap, and for the projected maps also 0 below the horizon.
+  NUSSELT_HOST_DEVICE T pdf(Map map, Vec3<T> w) const {
+    return pdf_local(map, frame_.to_local(vec_cast<double>(w)));
+  }
+  NUSSELT_HOST_DEVICE T pdf_local(Map map, Vec3<double> w) const {
+    if (empty() || !in_cap(w)) return T(0);
+    if (map == Map::cone) return T(uniform_cone_pdf(geo_.one_minus_cos_alpha));
+    return w.z > 0 ? T(w.z / geo_.projected_solid_angle) : T(0);
+  }
+
+  // Inverse of sample(): world direction inside the visible cap -> u. Outside it, the
+  // result is clamped to [0,1]^2 and meaningless (check pdf() first).
+  NUSSELT_HOST_DEVICE Vec2<T> invert(Map map, Vec3<T> w) const {
+    return invert_local(map, frame_.to_local(vec_cast<double>(w)));
+  }
+  NUSSELT_HOST_DEVICE Vec2<T> invert_local(Map map, Vec3<double> w) const {
+    if (empty()) return {T(0.5), T(0.5)};
+    Vec2<double> u;
+    if (map == Map::cone) {
+      u = invert_uniform_cone_sample(local_to_cone(w), geo_.one_minus_cos_alpha);
+    } else {
+      const PlanePoint pp = direction_to_plane(geo_, w);
+      u = map == Map::parallel ? parallel_map_inverse(geo_, pp) : radial_map_inverse(geo_, pp);
+    }
+    return {T(u.x), T(u.y)};
+  }
+
+  // Is local direction w inside the cap (ignoring the horizon)? 1 - w.c <= 1 - cos(alpha),
+  // as |w - c|^2 <= 4 sin^2(alpha/2), with 16 ulp of slack for directions on the rim.
+  NUSSELT_HOST_DEVICE bool in_cap(Vec3<double> w) const {
+    if (geo_.config == Configuration::inside) return true;
+    const Vec3<double> d = w - Vec3<double>{geo_.cos_beta, 0, geo_.sin_beta};
+    return dot(d, d) <= 2 * geo_.one_minus_cos_alpha * (1 + 16 * 2.220446049250313e-16);
+  }
+
+private:
+  NUSSELT_HOST_DEVICE ProjectedCap& fail(Status s) {
+    status_ = s;
+    geo_ = CapGeometry{};
+    return *this;
+  }
+
+  NUSSELT_HOST_DEVICE bool set_normal(Vec3<T> n) {
+    const Vec3<double> nd = vec_cast<double>(n);
+    if (!is_finite(nd)) return fail(Status::not_finite), false;
+    const double len = length(nd);
+    if (!(len > 0)) return fail(Status::degenerate_normal), false;
+    frame_.z = (1 / len) * nd;
+    return true;
+  }
+
+  // Unit direction c to the cap centre: builds x, y and the local geometry.
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha) {
+    const double sb = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
+    const Vec3<double> proj = c - sb * frame_.z;
+    const double cb = length(proj);
+    frame_.x = cb > 1e-300 ? (1 / cb) * proj : detail::any_orthonormal(frame_.z);
+    frame_.y = cross(frame_.z, frame_.x);
+    geo_ = make_cap_geometry(alpha, ::atan2(sb, cb), &status_);
+  }
+
+  // Cone frame about the cap centre c = (cos b, 0, sin b): e1 = y, e2 = (-sin b, 0, cos b).
+  NUSSELT_HOST_DEVICE Vec3<double> cone_to_local(Vec3<double> v) const {
+    return {v.z * geo_.cos_beta - v.y * geo_.sin_beta, v.x, v.z * geo_.sin_beta + v.y * geo_.cos_beta};
+  }
+  NUSSELT_HOST_DEVICE Vec3<double> local_to_cone(Vec3<double> w) const {
+    return {w.y, w.z * geo_.cos_beta - w.x * geo_.sin_beta, w.x * geo_.cos_beta + w.z * geo_.sin_beta};
+  }
+
+  CapGeometry geo_{};
+  Frame frame_{};
+  Status status_ = Status::ok;
+};
+
+} // namespace nusselt

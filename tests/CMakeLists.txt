@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core library tests: one executable, every test registered with ctest.
+add_executable(nusselt_core_tests
+  reference_integral.cpp
+  test_geometry.cpp
+  test_maps.cpp
+  test_uniformity.cpp
+  test_world.cpp)
+target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common GTest::gtest_main nusselt_warnings)
+gtest_discover_tests(nusselt_core_tests DISCOVERY_TIMEOUT 60)
+
+# Black-box tests of the command line (a small shell/python-free runner in CMake scripts).
+if(TARGET nusselt)
+  add_subdirectory(cli)
+endif()
+
+# Component test folders owned by their components.
+foreach(sub render report python reliability)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
