@@ -1,0 +1,168 @@
+// nusselt_bench_profile: companion of nusselt_bench for the work that timing cannot show.
+//
+//   nusselt_bench_profile run <strategy> <class> <float|double> [N]
+//       N iterations (default 100000) of exactly the Sample/<strategy>/<class>/<type> loop,
+//       with callgrind instrumentation switched on around the loop only:
+//         valgrind --tool=callgrind --instr-atstart=no nusselt_bench_profile run radial mix float
+//       instructions per sample = Ir / N. Also prints the mean Newton iterations.
+//   nusselt_bench_profile iterations [G]
+//       Newton iterations of the inversions over a dense sweep: every class's 4096 table
+//       configurations (local set-up and world set-up) times a G x G grid of (s, t) (default
+//       33, endpoints included) plus t within a few ulp of 0, 1/2 and 1; prints max, mean
+//       and the histogram per map, class and type.
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench_cases.h"
+
+namespace {
+
+using namespace nusselt;
+using namespace nusselt::bench;
+
+template <class T>
+int run(Strategy s, Class c, long n) {
+  const std::vector<Light<T>> table = light_table<T>(c);
+  const std::vector<Vec2<T>> u = u_table<T>();
+  const Scene<T> sc;
+  double sink = 0;
+  size_t i = 0, j = 0;
+  CALLGRIND_START_INSTRUMENTATION;
+  for (long k = 0; k < n; ++k) {
+    DirectionSample<T> d;
+    switch (s) {
+    case Strategy::cone:
+      d = sample_once<Strategy::cone>(table[i], sc, u[j]);
+      break;
+    case Strategy::parallel:
+      d = sample_once<Strategy::parallel>(table[i], sc, u[j]);
+      break;
+    case Strategy::radial:
+      d = sample_once<Strategy::radial>(table[i], sc, u[j]);
+      break;
+    }
+    sink += double(d.direction.x) + double(d.pdf);
+    if (++i == table.size()) i = 0;
+    if (++j == u.size()) j = 0;
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  // Mean Newton iterations of the same workload (outside the instrumented region).
+  long total = 0;
+  i = j = 0;
+  for (long k = 0; k < n; ++k) {
+    int it = 0;
+    if (s != Strategy::cone) {
+      cap_setup(table[i], sc).sample(strategy_map(s), u[j], &it);
+    }
+    total += it;
+    if (++i == table.size()) i = 0;
+    if (++j == u.size()) j = 0;
+  }
+  std::printf("%s/%s/%s: %ld samples, checksum %.17g, mean Newton iterations %.4f\n",
+              strategy_name(s), class_name(c), sizeof(T) == 4 ? "float" : "double", n, sink,
+              double(total) / double(n));
+  return 0;
+}
+
+struct Stats {
+  long count = 0, total = 0;
+  int max = 0;
+  long hist[8] = {}; // 0, 1, ..., 6, >= 7
+  double max_alpha = 0, max_beta = 0, max_s = 0, max_t = 0;
+  void add(int it, double a, double b, double s, double t) {
+    ++count;
+    total += it;
+    ++hist[it < 7 ? it : 7];
+    if (it > max) max = it, max_alpha = a, max_beta = b, max_s = s, max_t = t;
+  }
+};
+
+template <class T>
+std::vector<Vec2<T>> sweep_us(int g) {
+  std::vector<Vec2<T>> out;
+  for (int a = 0; a < g; ++a)
+    for (int b = 0; b < g; ++b) out.push_back({T(double(a) / (g - 1)), T(double(b) / (g - 1))});
+  // t at and next to the fold t = 1/2 and the ends; s at its ends and middle.
+  const T ts[] = {T(0.5),
+                  std::nextafter(T(0.5), T(0)),
+                  std::nextafter(T(0.5), T(1)),
+                  std::nextafter(std::nextafter(T(0.5), T(1)), T(1)),
+                  std::nextafter(T(1), T(0)),
+                  std::nextafter(T(0), T(1)),
+                  T(1e-6),
+                  T(1 - 1e-6)};
+  for (T t : ts)
+    for (T s : {T(0), T(0.5), T(1)}) out.push_back({s, t});
+  return out;
+}
+
+template <class T>
+void sweep(int g) {
+  const char* type = sizeof(T) == 4 ? "float" : "double";
+  const std::vector<Vec2<T>> us = sweep_us<T>(g);
+  const Scene<T> sc;
+  for (Strategy s : {Strategy::parallel, Strategy::radial}) {
+    const Map m = strategy_map(s);
+    for (Class c : kClasses) {
+      if (c == Class::mix) continue;
+      Stats local, world;
+      const std::vector<Angles> angles = angle_table(c);
+      const std::vector<Light<T>> lights = light_table<T>(c);
+      for (size_t k = 0; k < angles.size(); ++k) {
+        const ProjectedCap<T> lc = ProjectedCap<T>::local(T(angles[k].alpha), T(angles[k].beta));
+        const ProjectedCap<T> wc = cap_setup(lights[k], sc);
+        for (const Vec2<T>& u : us) {
+          int it = 0;
+          lc.sample(m, u, &it);
+          local.add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
+          wc.sample(m, u, &it);
+          world.add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
+        }
+      }
+      for (int w = 0; w < 2; ++w) {
+        const Stats& st = w ? world : local;
+        std::printf("%-8s %-12s %-6s %-5s max %3d mean %.3f  hist", strategy_name(s), class_name(c),
+                    type, w ? "world" : "local", st.max, double(st.total) / double(st.count));
+        for (long h : st.hist) std::printf(" %.4f", double(h) / double(st.count));
+        std::printf("  (max at alpha %.6g beta %.6g s %.9g t %.9g)\n", st.max_alpha, st.max_beta,
+                    st.max_s, st.max_t);
+      }
+      std::fflush(stdout);
+    }
+  }
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: nusselt_bench_profile run <cone|parallel|radial> <class> "
+                       "<float|double> [N]\n       nusselt_bench_profile iterations [G]\n");
+  return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "run") == 0 && argc >= 5) {
+    Strategy s;
+    Class c;
+    if (!parse_strategy(argv[2], &s) || !parse_class(argv[3], &c)) return usage();
+    const long n = argc >= 6 ? std::atol(argv[5]) : 100000;
+    if (std::strcmp(argv[4], "float") == 0) return run<float>(s, c, n);
+    if (std::strcmp(argv[4], "double") == 0) return run<double>(s, c, n);
+    return usage();
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "iterations") == 0) {
+    const int g = argc >= 3 ? std::atoi(argv[2]) : 33;
+    if (g < 2) return usage();
+    std::printf("map      class        type   setup Newton iterations: max, mean, fraction "
+                "with 0 1 2 3 4 5 6 >=7\n");
+    sweep<float>(g);
+    sweep<double>(g);
+    return 0;
+  }
+  return usage();
+}
