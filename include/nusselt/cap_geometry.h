@@ -67,6 +67,9 @@ struct CapGeometry {
   double one_minus_xe2 = 0;       // 1 - xe^2
   double ax = 0, ay = 0;          // semi-axes
   double kappa = 0;               // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
+  double cos2_alpha = 1;          // 1 - ay^2
+  double ay2_minus_ax = 0;        // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
+  double sin_alpha_minus_abs_beta = 0; // sin(alpha - |beta|)
   double xl = 0, yl = 0;          // tangency point of ellipse and unit circle
   double phi_l = 0;               // its polar angle about the ellipse centre
   double psi_l = 0;               // its polar angle about the origin
@@ -90,11 +93,14 @@ NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, doubl
   return g.ax * ::sqrt(::fmax(0.0, (1 - v) * (1 + v)));
 }
 
-// Gap between the ellipse's right arc and the unit circle at height y:
-// w = kappa - g(y) + ax (1 - sqrt(1 - y^2/ay^2)). The lune width when y <= yl.
+// Gap between the ellipse's right arc and the unit circle at height y (the lune width when
+// y <= yl): w = kappa - g(y) + ax g(y/ay), regrouped as
+//   w = kappa + [ay^2 g(y/ay) - g(y)] - (ay^2 - ax) g(y/ay)
+// so that a sliver of a lune (beta -> -alpha) is not the difference of two large gaps.
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y) {
   const double v = ::fmin(1.0, y / g.ay);
-  return g.kappa - circle_gap(y) + g.ax * circle_gap(v);
+  return g.kappa + scaled_circle_gap_difference(y, g.ay, g.cos2_alpha) -
+         g.ay2_minus_ax * circle_gap(v);
 }
 
 // ApE(y) = ax ay I(y/ay, 1): area between x = xe and the ellipse's right arc, heights 0..y.
@@ -108,11 +114,13 @@ NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double
   return g.eps * y - circle_gap_area(y);
 }
 
-// ApC(y) - ApE(y) = kappa y - G(y) + ax ay G(y/ay): area between the ellipse's right arc
-// and the circle, heights 0..y, written without the cancellation of the difference.
+// ApC(y) - ApE(y): area between the ellipse's right arc and the circle, heights 0..y. As
+// the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), where
+// D = ay^3 G(y/ay) - G(y) comes from its positive series (stable_math.h).
 NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
   const double v = ::fmin(1.0, y / g.ay);
-  return g.kappa * y - circle_gap_area(y) + g.ax * g.ay * circle_gap_area(v);
+  return g.kappa * y + scaled_circle_gap_area_difference(y, g.ay, g.cos2_alpha) -
+         g.ay2_minus_ax * g.ay * circle_gap_area(v);
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:
@@ -188,6 +196,11 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   g.ax = g.sin_alpha * g.abs_sin_beta;
   g.ay = g.sin_alpha;
   g.kappa = one_minus_cos(alpha - ::fabs(beta));
+  g.cos2_alpha = g.cos_alpha * g.cos_alpha;
+  g.sin_alpha_minus_abs_beta = ::sin(alpha - ::fabs(beta));
+  // sin(a) - |sin(b)| = 2 cos((a + |b|)/2) sin((a - |b|)/2)
+  g.ay2_minus_ax =
+      g.sin_alpha * 2 * ::cos((alpha + ::fabs(beta)) / 2) * ::sin((alpha - ::fabs(beta)) / 2);
   if (beta >= alpha) {
     g.config = Configuration::ellipse;
     g.half_ellipse = kPi * g.ax * g.ay / 2;

@@ -123,27 +123,24 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_map(const CapGeometry& g, double 
 NUSSELT_HOST_DEVICE inline Vec2<double> parallel_map_inverse(const CapGeometry& g, PlanePoint p) {
   using namespace detail;
   const double y = ::fabs(p.y);
-  double area = 0, xmin = 0, width = 0;
+  double area = 0, s = 0.5;
   const bool band = g.config == Configuration::ellipse || g.config == Configuration::inside ||
                     (g.config == Configuration::ellipse_lune && y > g.yl && g.half_ellipse > 0);
   if (band) {
     const double half = ellipse_half_width(g, y);
     area = 2 * ellipse_sweep_area(g, y) + g.half_lune;
-    xmin = -half;
-    width = 2 * half;
-  } else if (g.config == Configuration::ellipse_lune) {
-    area = circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
-    xmin = -ellipse_half_width(g, y);
-    width = lower_band_width(g, y);
-  } else if (g.config == Configuration::lune) {
-    area = lune_sweep_area(g, y);
-    xmin = ellipse_half_width(g, y);
-    width = ellipse_circle_gap(g, y);
+    if (half > 0) s = (p.dx + half) / (2 * half);
+  } else if (g.config == Configuration::ellipse_lune || g.config == Configuration::lune) {
+    // The chord ends on the circle: s from the gap, 1 - gap / width (no cancellation).
+    const bool lune = g.config == Configuration::lune;
+    area = lune ? lune_sweep_area(g, y) : circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
+    const double width = lune ? ellipse_circle_gap(g, y) : lower_band_width(g, y);
+    if (width > 0) s = 1 - p.gap / width;
   } else {
     return {0.5, 0.5};
   }
   const double u = ::fmin(1.0, area / (g.projected_solid_angle / 2));
-  const double s = width > 0 ? ::fmin(1.0, ::fmax(0.0, (p.dx - xmin) / width)) : 0.5;
+  s = ::fmin(1.0, ::fmax(0.0, s));
   return {s, p.y < 0 ? (1 - u) / 2 : (1 + u) / 2};
 }
 

@@ -32,10 +32,14 @@ NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g,
   return {x, p.y, z};
 }
 
-// Local direction -> plane offsets. 1 - x = (y^2 + z^2)/(1 + x) keeps dx exact for x -> 1.
+// Local direction -> plane offsets. The gap to the circle comes from the height:
+// gap = z^2 / (sqrt(1 - y^2) + x), exact however thin the region; dx = (eps - g(y)) - gap.
 NUSSELT_HOST_DEVICE inline PlanePoint direction_to_plane(const CapGeometry& g, Vec3<double> w) {
-  const double dx = w.x > 0.5 ? g.eps - (w.y * w.y + w.z * w.z) / (1 + w.x) : w.x - g.xe;
-  return {dx, w.y, detail::gap_to_circle(g, dx, w.y)};
+  const double cy = ::sqrt((1 - w.y) * (1 + w.y));
+  const double sum = cy + w.x;
+  if (!(sum > 0.25)) return {w.x - g.xe, w.y, cy - w.x}; // far side of the disk: no thin region
+  const double gap = w.z * w.z / sum;
+  return {(g.eps - detail::circle_gap(w.y)) - gap, w.y, gap};
 }
 
 } // namespace nusselt

@@ -41,25 +41,60 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_circle_sector(const CapGeometry& g,
   return {dx, y, gap_to_circle(g, dx, y)};
 }
 
+// Radii along angle theta of the lune, with r_c^2 - r_e^2 free of cancellation: the rim
+// point on the ellipse lifts to height z_E = sin(alpha - |beta|) - sin(alpha) cos(beta)
+// (1 - cos theta'), theta' its scaled angle, and 1 - |P + r e|^2 vanishes at r_c, so
+// r_c - r_e = z_E^2 / (r_e + r_c + 2 xe cos theta).
+struct LuneRay {
+  double sin_t, cos_t, rc, re, width2; // width2 = r_c^2 - r_e^2
+};
+
+NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) {
+  LuneRay l;
+  l.sin_t = ::sin(theta);
+  l.cos_t = ::cos(theta);
+  l.rc = circle_radius(g, l.cos_t);
+  l.re = ellipse_radius(g, l.sin_t, l.cos_t);
+  const double sp = l.re * l.sin_t / g.ay, cp = l.re * l.cos_t / g.ax; // sin, cos theta'
+  const double ze = g.sin_alpha_minus_abs_beta - g.sin_alpha * g.cos_beta * sp * sp / (1 + cp);
+  l.width2 = ze * ze / (l.re + l.rc + 2 * g.xe * l.cos_t) * (l.rc + l.re);
+  return l;
+}
+
+// Area of the lune between angles 0 and theta, as a sum of positive parts (the closed form
+// ArC - ArE cancels for thin lunes): the lune below the height y_e of the ellipse point
+// Q_e (every such point lies right of the ray), plus the piece between the ray, the
+// horizontal through Q_e and the circle = the triangle Q_e Q_c C_e (legs w_e and dy) plus
+// the circular segment on the chord Q_c C_e: (phi - sin phi)/2, phi = 2 asin(chord/2).
+// At theta = phi_l it is exactly L, the area the parallel map uses.
+NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const LuneRay& l) {
+  const double ye = l.re * l.sin_t;
+  const double we = ellipse_circle_gap(g, ye);     // Q_e to the circle, horizontally
+  const double dr = l.width2 / (l.rc + l.re);        // r_c - r_e
+  const double cx = dr * l.cos_t - we, cy = dr * l.sin_t; // chord C_e -> Q_c
+  const double chord = ::sqrt(cx * cx + cy * cy);
+  return lune_sweep_area(g, ye) + we * cy / 2 + x_minus_sin(2 * ::asin(::fmin(1.0, chord / 2))) / 2;
+}
+
 // Lune: between the ellipse (r_e) and the circle (r_c), angles 0..phi_l; the angular
 // density (r_c^2 - r_e^2)/2 vanishes at the cusp phi_l.
 NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s, double area,
                                                   double u_comp, int* it) {
   const Solve r = solve_increasing(
       [&g](double theta, double* d) {
-        const double st = ::sin(theta), ct = ::cos(theta);
-        const double rc = circle_radius(g, ct), re = ellipse_radius(g, st, ct);
-        *d = (rc - re) * (rc + re) / 2;
-        return circle_sector_area(g, st, ct) - ellipse_sector_area(g, st, ct);
+        const LuneRay l = lune_ray(g, theta);
+        *d = l.width2 / 2;
+        return lune_sector_area(g, l);
       },
       area, 0.0, g.phi_l, g.phi_l * (1 - ::sqrt(u_comp)));
   *it = r.iterations;
-  const double st = ::sin(r.x), ct = ::cos(r.x);
-  const double rc = circle_radius(g, ct), re = ellipse_radius(g, st, ct);
-  const double rad = ::sqrt(s * rc * rc + (1 - s) * re * re);
-  const double dx = rad * ct, y = rad * st;
-  // gap along the ray is r_c - r; horizontally the circle is at least as far.
-  return {dx, y, ::fmax(gap_to_circle(g, dx, y), 0.0)};
+  const LuneRay l = lune_ray(g, r.x);
+  const double rad = ::sqrt(l.re * l.re + s * l.width2);
+  const double dx = rad * l.cos_t, y = rad * l.sin_t;
+  // Height from the radial gap: r_c - r = (1 - s) width2 / (r_c + r),
+  // z^2 = (r_c - r)(r + r_c + 2 xe cos theta); horizontal gap = z^2 / (sqrt(1 - y^2) + x).
+  const double z2 = (1 - s) * l.width2 / (l.rc + rad) * (rad + l.rc + 2 * g.xe * l.cos_t);
+  return {dx, y, z2 / (::sqrt((1 - y) * (1 + y)) + g.xe + dx)};
 }
 
 } // namespace detail
@@ -101,19 +136,20 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
     const double ex = p.dx / g.ax, ey = y / g.ay;
     area = g.half_lune + g.ax * g.ay / 2 * ::atan2(ey, ex);
     s = ex * ex + ey * ey;
-  } else if (g.config == Configuration::ellipse_lune || g.config == Configuration::lune) {
-    const double r2 = p.dx * p.dx + y * y;
-    const double rr = ::sqrt(r2);
+  } else if (g.config == Configuration::ellipse_lune) {
+    const double r2 = p.dx * p.dx + y * y, rr = ::sqrt(r2);
     const double st = rr > 0 ? y / rr : 0, ct = rr > 0 ? p.dx / rr : 1;
     const double rc = circle_radius(g, ct);
     area = circle_sector_area(g, st, ct);
-    if (g.config == Configuration::lune) {
-      const double re = ellipse_radius(g, st, ct);
-      area -= ellipse_sector_area(g, st, ct);
-      s = (rr - re) * (rr + re) / ((rc - re) * (rc + re));
-    } else {
-      s = r2 / (rc * rc);
-    }
+    s = r2 / (rc * rc);
+  } else if (g.config == Configuration::lune) {
+    // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), with r_c - r from the height (see radial_lune).
+    const LuneRay l = lune_ray(g, theta);
+    const double rr = ::sqrt(p.dx * p.dx + y * y);
+    const double x = g.xe + p.dx, z2 = p.gap * (::sqrt((1 - y) * (1 + y)) + x);
+    const double rc_minus_r = z2 / (rr + l.rc + 2 * g.xe * l.cos_t);
+    area = lune_sector_area(g, l);
+    s = l.width2 > 0 ? 1 - rc_minus_r * (l.rc + rr) / l.width2 : 0.5;
   } else {
     return {0.5, 0.5};
   }

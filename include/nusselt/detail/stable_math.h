@@ -48,6 +48,38 @@ NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
   return x_minus_sin(2 * phi) / 4 - x_minus_sin(phi);
 }
 
+// D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, given one_minus_a2 = 1 - a^2. The
+// difference of two nearly equal areas when y << a or a -> 1; its Taylor series
+//   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
+// with 1 - sqrt(1 - x) = sum C_k x^k and S_k = 1 + a^2 + ... + a^(2k-4), has only
+// positive terms. Used below v = 1/2 (< 30 terms); above it the difference is benign.
+NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, double a,
+                                                                    double one_minus_a2) {
+  const double v = y / a;
+  if (v > 0.5) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
+  const double v2 = v * v, a2 = a * a;
+  double ck = 1.0 / 8, vp = v2 * v2 * v, sk = 1, a2p = 1, sum = 0;
+  for (int k = 2; k < 64; ++k) {
+    const double term = ck * vp * sk / (2 * k + 1);
+    sum += term;
+    if (term <= 1e-17 * sum) break;
+    ck *= (2.0 * k - 1) / (2.0 * k + 2);
+    vp *= v2;
+    a2p *= a2;
+    sk += a2p;
+  }
+  return one_minus_a2 * a * a * a * sum;
+}
+
+// d/dy D(y, a) = a^2 g(y/a) - g(y) = y^2 v^2 (1 - a^2) / ((1 + s_v)(1 + s_y)(s_y + s_v)),
+// s_v = sqrt(1 - v^2), s_y = sqrt(1 - y^2): positive, no cancellation.
+NUSSELT_HOST_DEVICE inline double scaled_circle_gap_difference(double y, double a,
+                                                               double one_minus_a2) {
+  const double v = ::fmin(1.0, y / a);
+  const double sv = ::sqrt((1 - v) * (1 + v)), sy = ::sqrt((1 - y) * (1 + y));
+  return y * y * v * v * one_minus_a2 / ((1 + sv) * (1 + sy) * (sy + sv));
+}
+
 // Result of a one-dimensional inversion, with the work it took (tests bound it).
 struct Solve {
   double x;
