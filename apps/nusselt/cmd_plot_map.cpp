@@ -1,9 +1,76 @@
-// Placeholder until the command lands.
+// nusselt plot-map: the map figure of one configuration (alpha, beta): iso-s / iso-t
+// curves of the parallel and/or radial map over the region outline, and a jittered grid
+// of strata warped by each map. Data from the core; drawn by tools/nusselt_plots.py.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
+#include <unistd.h>
+
+#include "cli_util.h"
 #include "commands.h"
+#include "common/array_io.h"
+#include "report/map_figure.h"
+#include "report/python_tools.h"
 
-int cmd_plot_map(int, char**) {
-  std::fprintf(stderr, "nusselt: this command is not built yet\n");
-  return 1;
+int cmd_plot_map(int argc, char** argv) {
+  using namespace nusselt;
+  CLI::App app("Draw the parallel and/or radial map of one configuration: iso-s / iso-t "
+               "curves over the region outline and a jittered grid of strata warped by the "
+               "map, coloured by stratum (matplotlib via /usr/bin/python3).",
+               "plot-map");
+  report::MapFigureOptions o;
+  std::string map = "both", output, data_path;
+  app.add_option("--alpha", o.alpha, "cap half-angle in radians, (0, pi/2]")->required();
+  app.add_option("--beta", o.beta, "elevation of the cap centre in radians, [-pi/2, pi/2]")
+      ->required();
+  app.add_option("--map", map, "radial | parallel | cone | both (parallel and radial)")
+      ->check(CLI::IsMember({"radial", "parallel", "cone", "both"}));
+  app.add_option("-o,--output", output, "figure file: .png, .svg or .pdf")->required();
+  app.add_option("--grid", o.grid, "strata per side (default 16)");
+  app.add_option("--iso", o.iso_lines, "interior iso-s and iso-t curves per map (default 8)");
+  app.add_option("--seed", o.seed, "seed of the jitter");
+  app.add_option("--title", o.title, "figure title");
+  app.add_option("--data", data_path, "also keep the figure's data as JSON here");
+  return cli::run(app, argc, argv, [&] {
+    const std::string ext = file_extension(output);
+    if (ext != ".png" && ext != ".svg" && ext != ".pdf")
+      throw cli::UsageError("--output must end in .png, .svg or .pdf");
+    if (map == "both") {
+      o.maps = {Map::parallel, Map::radial};
+    } else {
+      Map m{};
+      report::parse_map_name(map, &m);
+      o.maps = {m};
+    }
+    report::Json data;
+    try {
+      data = report::map_figure_data(o);
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(e.what());
+    }
+    report::check_plotting();
+    std::string json_path = data_path;
+    std::string tmpdir;
+    if (json_path.empty()) {
+      std::string tmpl = "/tmp/nusselt-plot-map-XXXXXX";
+      if (const char* t = std::getenv("TMPDIR"); t && *t)
+        tmpl = std::string(t) + "/nusselt-plot-map-XXXXXX";
+      if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a temporary folder");
+      tmpdir = tmpl;
+      json_path = tmpdir + "/map.json";
+    }
+    write_file_atomic(json_path, data.dump());
+    try {
+      report::run_plot_script({"map", json_path, output});
+    } catch (...) {
+      if (!tmpdir.empty()) std::remove(json_path.c_str()), ::rmdir(tmpdir.c_str());
+      throw;
+    }
+    if (!tmpdir.empty()) std::remove(json_path.c_str()), ::rmdir(tmpdir.c_str());
+    std::printf("wrote %s (%s, %s)\n", output.c_str(), report::json_quote(map).c_str(),
+                data.find("configuration")->string().c_str());
+    return 0;
+  });
 }

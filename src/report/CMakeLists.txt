@@ -1,0 +1,24 @@
+# nusselt_report: the comparison report (`nusselt report`) and the map figures
+# (`nusselt plot-map`). Plots are drawn by tools/nusselt_plots.py (matplotlib), which is
+# embedded in the library so an installed binary needs no source tree.
+set(NUSSELT_PLOTS_SCRIPT ${PROJECT_SOURCE_DIR}/tools/nusselt_plots.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NUSSELT_PLOTS_SCRIPT})
+file(READ ${NUSSELT_PLOTS_SCRIPT} NUSSELT_PLOTS_PY)
+if(NUSSELT_PLOTS_PY MATCHES "\\)NUSSELT_PY")
+  message(FATAL_ERROR "tools/nusselt_plots.py must not contain the raw-string delimiter")
+endif()
+configure_file(embedded_scripts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp @ONLY)
+
+add_library(nusselt_report STATIC json.cpp map_figure.cpp python_tools.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
+target_include_directories(nusselt_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(nusselt_report PUBLIC nusselt::core nusselt::common PRIVATE nusselt_warnings)
+
+# The comparison report needs the renderer; without it only the map figures are built.
+if(TARGET nusselt_render)
+  target_sources(nusselt_report PRIVATE metrics.cpp report.cpp html.cpp)
+  target_link_libraries(nusselt_report PUBLIC nusselt_render)
+  target_compile_definitions(nusselt_report PUBLIC NUSSELT_HAVE_RENDER=1)
+endif()
+
+install(FILES ${NUSSELT_PLOTS_SCRIPT} DESTINATION ${CMAKE_INSTALL_DATADIR}/nusselt/tools)
