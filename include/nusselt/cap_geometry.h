@@ -168,14 +168,18 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   using namespace detail;
   CapGeometry g;
   Status st = Status::ok;
+  // float(pi/2) lies 4.4e-8 above pi/2: angles within 1e-7 of +-pi/2 are taken as +-pi/2.
+  const double limit = kHalfPi + 1e-7;
   if (!is_finite(alpha) || !is_finite(beta))
     st = Status::not_finite;
-  else if (!(alpha >= 0 && alpha <= kHalfPi))
+  else if (!(alpha >= 0 && alpha <= limit))
     st = Status::alpha_out_of_range;
-  else if (!(beta >= -kHalfPi && beta <= kHalfPi))
+  else if (!(beta >= -limit && beta <= limit))
     st = Status::beta_out_of_range;
   if (status) *status = st;
   if (st != Status::ok) return g;
+  alpha = ::fmin(alpha, kHalfPi);
+  beta = ::fmax(-kHalfPi, ::fmin(beta, kHalfPi));
 
   g.alpha = alpha;
   g.beta = beta;
@@ -197,10 +201,15 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   g.ay = g.sin_alpha;
   g.kappa = one_minus_cos(alpha - ::fabs(beta));
   g.cos2_alpha = g.cos_alpha * g.cos_alpha;
-  g.sin_alpha_minus_abs_beta = ::sin(alpha - ::fabs(beta));
-  // sin(a) - |sin(b)| = 2 cos((a + |b|)/2) sin((a - |b|)/2)
-  g.ay2_minus_ax =
-      g.sin_alpha * 2 * ::cos((alpha + ::fabs(beta)) / 2) * ::sin((alpha - ::fabs(beta)) / 2);
+  // alpha + |beta| may approach pi, where sin and cos of the rounded sum lose digits: take
+  // sines of sums from products of the (exactly rounded) sines and cosines instead.
+  const double ab = ::fabs(beta);
+  g.sin_alpha_minus_abs_beta = ::sin(alpha - ab); // alpha - |beta| in [0, pi/2]: exact
+  const double sin_alpha_plus_abs_beta = g.sin_alpha * g.cos_beta + g.cos_alpha * g.abs_sin_beta;
+  // sin(a) - |sin(b)| = (cos b - cos a)(cos b + cos a)/(sin a + |sin b|),
+  // cos b - cos a = 2 sin((a + |b|)/2) sin((a - |b|)/2)
+  g.ay2_minus_ax = g.sin_alpha * 2 * ::sin((alpha + ab) / 2) * ::sin((alpha - ab) / 2) *
+                   (g.cos_beta + g.cos_alpha) / (g.sin_alpha + g.abs_sin_beta);
   if (beta >= alpha) {
     g.config = Configuration::ellipse;
     g.half_ellipse = kPi * g.ax * g.ay / 2;
@@ -210,7 +219,8 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   // Partial visibility: the ellipse touches the unit circle at (xl, +-yl).
   g.config = beta >= 0 ? Configuration::ellipse_lune : Configuration::lune;
   g.xl = g.cos_alpha / g.cos_beta;
-  g.yl = ::fmin(g.ay, ::sqrt(::sin(alpha - beta) * ::sin(alpha + beta)) / g.cos_beta);
+  // yl = sqrt(sin(alpha - beta) sin(alpha + beta)) / cos(beta)
+  g.yl = ::fmin(g.ay, ::sqrt(g.sin_alpha_minus_abs_beta * sin_alpha_plus_abs_beta) / g.cos_beta);
   const double dxl = g.cos_alpha * g.sin_beta * g.sin_beta / g.cos_beta; // xl - xe
   g.phi_l = ::atan2(g.yl, dxl);
   g.psi_l = ::atan2(g.yl, g.xl);

@@ -52,11 +52,22 @@ NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
 // difference of two nearly equal areas when y << a or a -> 1; its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
 // with 1 - sqrt(1 - x) = sum C_k x^k and S_k = 1 + a^2 + ... + a^(2k-4), has only
-// positive terms. Used below v = 1/2 (< 30 terms); above it the difference is benign.
+// positive terms. Used below v = 1/2 (< 30 terms); above it the difference is benign
+// unless a -> 1, where it is regrouped so that every term carries the factor 1 - a^2.
 NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, double a,
                                                                     double one_minus_a2) {
   const double v = y / a;
-  if (v > 0.5) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
+  if (v > 0.5 && one_minus_a2 > 0.25) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
+  if (v > 0.5) {
+    // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 - a^2):
+    // a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 = (1-a^2)(1+a+a^2)/(1+a),
+    // asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
+    const double e = one_minus_a2, a2 = a * a;
+    const double cv = ::sqrt((1 - v) * (1 + v)), cy = ::sqrt((1 - y) * (1 + y));
+    return e * (-a * v + a * v * (1 + a2 - a2 * v * v) / (2 * (a2 * cv + cy)) +
+                (1 + a + a2) / (2 * (1 + a)) * ::asin(v)) -
+           ::asin(v * e / (cy + a * cv)) / 2;
+  }
   const double v2 = v * v, a2 = a * a;
   double ck = 1.0 / 8, vp = v2 * v2 * v, sk = 1, a2p = 1, sum = 0;
   for (int k = 2; k < 64; ++k) {
