@@ -1,9 +1,142 @@
-// Placeholder until the command lands.
+// nusselt report: the comparison a user opens in a browser. Renders the scene with cone,
+// parallel and radial light sampling x independent, stratified and Sobol samplers, at
+// equal sample count and at equal time, against a high-sample reference, and writes a
+// self-contained folder (index.html, results.json, images, error maps, crops, plots).
 #include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "cli_util.h"
 #include "commands.h"
 
-int cmd_report(int, char**) {
-  std::fprintf(stderr, "nusselt: this command is not built yet\n");
-  return 1;
+#ifdef NUSSELT_HAVE_RENDER
+#include "render/render.h"
+#include "report/report.h"
+#endif
+
+namespace {
+
+std::vector<int> parse_spp_list(const std::string& text) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t used = 0;
+    long v = 0;
+    try {
+      v = std::stol(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (item.empty() || used != item.size() || v < 1 || v > 1 << 20)
+      throw nusselt::cli::UsageError("--spp-list: '" + item +
+                                     "' is not a sample count in [1, 1048576]");
+    out.push_back(int(v));
+  }
+  if (out.empty()) throw nusselt::cli::UsageError("--spp-list is empty");
+  return out;
+}
+
+} // namespace
+
+int cmd_report(int argc, char** argv) {
+  CLI::App app("Render the comparison report: cone vs parallel vs radial light sampling, each "
+               "with independent, stratified and Sobol samplers, at equal sample count and at "
+               "equal time, against a high-sample reference. Writes OUT/index.html (opens "
+               "offline), results.json, EXR/PNG images, error maps, crops, convergence plots "
+               "and map figures. Plots need /usr/bin/python3 with matplotlib.",
+               "report");
+  std::string scene, output = "report", spp_list = "1,4,16,64";
+  std::vector<std::string> defines, crops;
+  double time_budget = 0;
+  int ref_spp = 0, width = 0, height = 0, threads = 0, crop_count = 4;
+  uint64_t seed = 1;
+  bool no_plots = false, keep_data = false, quiet = false;
+  app.add_option("scene", scene, "scene file (Mitsuba 3 XML subset); default: the built-in scene");
+  app.add_option("-o,--output", output, "output folder (created; files in it are replaced)");
+  app.add_option("--spp-list", spp_list,
+                 "comma-separated sample counts for the convergence study; the largest is the "
+                 "equal-sample-count comparison");
+  auto* tb = app.add_option("--time-budget", time_budget,
+                            "seconds per equal-time image (default: the time cone / independent "
+                            "took at the largest spp)");
+  app.add_option("--ref-spp", ref_spp,
+                 "reference samples per pixel (default: 16 x the largest spp, at least 1024)");
+  app.add_option("--width", width,
+                 "image width (default: the scene's film, longer side at most 320)");
+  app.add_option("--height", height, "image height (default: keeps the scene's aspect ratio)");
+  app.add_option("--threads", threads, "render threads (default: all cores)");
+  app.add_option("--seed", seed, "base seed of every render");
+  app.add_option("-D,--define", defines, "scene parameter NAME=VALUE (repeatable)");
+  app.add_option("--crop", crops,
+                 "NAME:X,Y,W,H crop in fractions of the image (repeatable; replaces the "
+                 "automatic crops)");
+  app.add_option("--crops", crop_count, "number of automatic crops (0-4, default 4)");
+  app.add_flag("--no-plots", no_plots, "skip the matplotlib plots (no Python needed)");
+  app.add_flag("--keep-data", keep_data, "keep per-pixel error arrays (.npy) in OUT/data");
+  app.add_flag("-q,--quiet", quiet, "no progress bar");
+  return nusselt::cli::run(app, argc, argv, [&]() -> int {
+#ifndef NUSSELT_HAVE_RENDER
+    (void)tb;
+    throw std::runtime_error("this nusselt was built without the renderer (src/render)");
+#else
+    using namespace nusselt;
+    report::ReportOptions o;
+    o.scene_path = scene;
+    o.output_dir = output;
+    o.spp_list = parse_spp_list(spp_list);
+    if (tb->count()) {
+      if (!(time_budget > 0)) throw cli::UsageError("--time-budget must be positive");
+      o.time_budget = time_budget;
+    }
+    if (ref_spp < 0) throw cli::UsageError("--ref-spp must be positive");
+    if (width < 0 || height < 0 || width > 16384 || height > 16384)
+      throw cli::UsageError("--width/--height must be in [1, 16384]");
+    if (threads < 0) throw cli::UsageError("--threads must be >= 0");
+    if (crop_count < 0 || crop_count > 4) throw cli::UsageError("--crops must be in [0, 4]");
+    o.reference_spp = ref_spp;
+    o.width = width;
+    o.height = height;
+    o.threads = threads;
+    o.seed = seed;
+    o.plots = !no_plots;
+    o.keep_data = keep_data;
+    o.progress = !quiet;
+    o.crop_count = crop_count;
+    for (const std::string& d : defines) {
+      const size_t eq = d.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw cli::UsageError("--define '" + d + "': use NAME=VALUE");
+      o.defines[d.substr(0, eq)] = d.substr(eq + 1);
+    }
+    for (const std::string& c : crops) {
+      const size_t colon = c.find(':');
+      if (colon == std::string::npos || colon == 0)
+        throw cli::UsageError("--crop '" + c + "': use NAME:X,Y,W,H (fractions of the image)");
+      const std::string name = c.substr(0, colon);
+      for (char ch : name)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+          throw cli::UsageError("--crop name '" + name + "': letters, digits, _ and - only");
+      const auto q = cli::parse_quad(c.substr(colon + 1), "--crop");
+      if (!(q[0] >= 0 && q[1] >= 0 && q[2] > 0 && q[3] > 0 && q[0] + q[2] <= 1 + 1e-9 &&
+            q[1] + q[3] <= 1 + 1e-9))
+        throw cli::UsageError("--crop '" + c + "': X,Y,W,H must be fractions with X+W, Y+H <= 1");
+      o.crops.push_back({name, q[0], q[1], q[2], q[3]});
+    }
+    std::string cmd = "nusselt";
+    for (int i = 0; i < argc; ++i) cmd += std::string(" ") + argv[i];
+    o.command_line = cmd;
+    try {
+      const std::string index = report::run_report(o);
+      std::printf("wrote %s\n", index.c_str());
+    } catch (const render::SceneError& e) {
+      throw cli::UsageError(e.what());
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(e.what());
+    }
+    return 0;
+#endif
+  });
 }

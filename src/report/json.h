@@ -50,6 +50,7 @@ public:
   size_t size() const { return kind_ == Kind::array ? items_.size() : members_.size(); }
   const Json& at(size_t i) const { return items_.at(i); }
   double number() const { return num_; }
+  bool boolean() const { return bool_; }
   const std::string& string() const { return str_; }
 
   // indent < 0: compact. Non-finite numbers are written as null.

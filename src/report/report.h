@@ -1,0 +1,52 @@
+// `nusselt report`: renders a scene with every light-sampling strategy (cone, parallel,
+// radial) and sampler (independent, stratified, sobol) at equal sample count and at equal
+// time, measures the error against a high-sample reference, and writes a self-contained
+// folder: index.html, results.json, images, error maps, crops, convergence plots, maps.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nusselt::report {
+
+struct CropRequest {
+  std::string name;
+  double x = 0, y = 0, w = 0, h = 0; // fractions of the image
+};
+
+struct ReportOptions {
+  std::string scene_path;                     // empty: the built-in default scene
+  std::map<std::string, std::string> defines; // scene $parameters
+  std::string output_dir = "report";
+  std::vector<int> spp_list{1, 4, 16, 64};
+  std::optional<double> time_budget; // seconds per equal-time image; default: cone/independent
+                                     // at the largest spp of the list
+  int reference_spp = 0;             // 0: 16 x the largest spp, at least 1024
+  int width = 0, height = 0;         // 0: the scene's film, longer side at most kDefaultSize
+  int threads = 0;                   // 0: all cores
+  uint64_t seed = 1;
+  bool plots = true;      // matplotlib plots (convergence, error maps, map figures)
+  bool keep_data = false; // keep the per-pixel error arrays (.npy) in data/
+  bool progress = true;
+  int crop_count = 4;
+  std::vector<CropRequest> crops; // replaces the automatic choice when given
+  std::string command_line;       // recorded in results.json
+};
+
+constexpr int kDefaultSize = 320;
+
+// Runs the whole report; throws std::runtime_error (or render::SceneError) on failure.
+// Returns the path of index.html.
+std::string run_report(const ReportOptions& options);
+
+// Map-figure configurations of the report (name, alpha, beta).
+struct MapConfig {
+  const char* name;
+  const char* label;
+  double alpha, beta;
+};
+extern const MapConfig kReportMapConfigs[3];
+
+} // namespace nusselt::report
