@@ -1,1 +1,285 @@
-#include <gtest/gtest.h>
+// Properties of the maps in every configuration class, float and double (math.md §7):
+// containment, zero variance, inverse round trips, Jacobian = F, continuity, edge sweep,
+// and the bound on the work of the one-dimensional inversions.
+#include <cmath>
+#include <cstdio>
+
+#include "common/rng.h"
+#include "test_support.h"
+
+namespace {
+
+using namespace nusselt;
+using namespace testing_support;
+
+template <class T>
+class Maps : public ::testing::Test {};
+using Types = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(Maps, Types);
+
+// A 64 x 64 grid of (s, t) including the edges, corners, 1/2 and 1 - 2^-24.
+std::vector<Vec2<double>> edge_grid() {
+  std::vector<double> v = {0.0, 0x1p-24, 1e-9, 0.5 - 1e-9, 0.5, 0.5 + 1e-9, 1 - 0x1p-24, 1.0};
+  for (int i = 0; i < 56; ++i) v.push_back((i + 0.5) / 56);
+  std::vector<Vec2<double>> g;
+  for (double s : v)
+    for (double t : v) g.push_back({s, t});
+  return g;
+}
+
+TYPED_TEST(Maps, SamplesAreFiniteInsideTheCapAndAboveTheHorizon) {
+  using T = TypeParam;
+  for (const CapCase& c : cap_cases()) {
+    const auto cap = ProjectedCap<T>::local(T(c.alpha), T(c.beta));
+    const double alpha = cap.geometry().alpha, beta = cap.geometry().beta;
+    for (Map m : kAllMaps) {
+      double worst = 0;
+      for (const Vec2<double>& u : edge_grid()) {
+        const DirectionSample<T> ds = cap.sample(m, {T(u.x), T(u.y)});
+        const Vec3<T> w = ds.local;
+        ASSERT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z) &&
+                    std::isfinite(ds.pdf))
+            << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
+        // pdf = cos / F: zero exactly on the horizon (edges of the square may map there)
+        if (m == Map::cone || ds.local.z > T(0)) ASSERT_GT(ds.pdf, T(0)) << case_label(c, m, type_name<T>());
+        const double len = std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z);
+        ASSERT_NEAR(len, 1.0, 4 * eps<T>()) << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
+        if (m != Map::cone) {
+          ASSERT_GE(w.z, T(0)) << case_label(c, m, type_name<T>());
+        }
+        worst = std::fmax(worst, double(cap_excess(beta, alpha, w)));
+      }
+      EXPECT_LE(worst, cap_tolerance<T>(alpha, beta)) << case_label(c, m, type_name<T>());
+    }
+  }
+}
+
+TYPED_TEST(Maps, ZeroVarianceForAnUnoccludedLambertianPoint) {
+  using T = TypeParam;
+  // Li cos / pdf == Li F for every sample: the estimator of the irradiance is exact.
+  for (const CapCase& c : cap_cases()) {
+    const auto cap = ProjectedCap<T>::local(T(c.alpha), T(c.beta));
+    const double F = cap.geometry().projected_solid_angle;
+    for (Map m : kProjectedMaps) {
+      double worst = 0;
+      nusselt::Pcg32 rng(7);
+      for (int i = 0; i < 4096; ++i) {
+        const DirectionSample<T> ds = cap.sample(m, {T(rng.next_double()), T(rng.next_double())});
+        if (ds.local.z == T(0)) continue; // on the horizon: contributes 0 / 0 with measure 0
+        worst = std::fmax(worst, std::fabs(double(ds.local.z) / double(ds.pdf) / F - 1));
+      }
+      EXPECT_LE(worst, 4 * eps<T>()) << case_label(c, m, type_name<T>());
+    }
+  }
+}
+
+TYPED_TEST(Maps, PdfOfSampledDirectionMatchesSamplePdf) {
+  using T = TypeParam;
+  for (const CapCase& c : cap_cases()) {
+    const auto cap = ProjectedCap<T>::local(T(c.alpha), T(c.beta));
+    for (Map m : kAllMaps) {
+      nusselt::Pcg32 rng(11);
+      for (int i = 0; i < 1024; ++i) {
+        const DirectionSample<T> ds = cap.sample(m, {T(rng.next_double()), T(rng.next_double())});
+        const T p = cap.pdf(m, ds.direction);
+        ASSERT_NEAR(double(p), double(ds.pdf), 8 * eps<T>() * double(ds.pdf) + 1e-300)
+            << case_label(c, m, type_name<T>());
+      }
+    }
+  }
+}
+
+TEST(Maps, PdfIsZeroOutsideTheCapAndBelowTheHorizon) {
+  const auto cap = ProjectedCap<double>::local(0.3, 0.1); // ellipse + lune
+  EXPECT_EQ(cap.pdf(Map::parallel, {0, 0, 1}), 0.0);      // zenith: outside the cap
+  EXPECT_EQ(cap.pdf(Map::cone, {0, 0, 1}), 0.0);
+  const Vec3<double> below{std::cos(-0.1), 0, std::sin(-0.1)}; // in the cap, below horizon
+  EXPECT_EQ(cap.pdf(Map::radial, below), 0.0);
+  EXPECT_GT(cap.pdf(Map::cone, below), 0.0); // the cone strategy samples it
+}
+
+// Round trip (s, t) -> direction -> (s, t), interior of the square; bounds per type.
+TYPED_TEST(Maps, InverseRoundTrip) {
+  using T = TypeParam;
+  // double: a few ulps of the area function; float: the direction is rounded to float,
+  // which moves (s, t) by ~ a float ulp relative to the region (measured ~3e-6).
+  const double bound = sizeof(T) == 4 ? 2e-5 : 1e-11;
+  for (const CapCase& c : cap_cases()) {
+    const auto cap = ProjectedCap<T>::local(T(c.alpha), T(c.beta));
+    for (Map m : kAllMaps) {
+      double worst = 0;
+      for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) {
+          const Vec2<T> u{T(0.01 + 0.98 * (i + 0.5) / 40), T(0.01 + 0.98 * (j + 0.5) / 40)};
+          const Vec2<T> v = cap.invert(m, cap.sample(m, u).direction);
+          worst = std::fmax(worst, std::fmax(std::fabs(double(v.x - u.x)), std::fabs(double(v.y - u.y))));
+        }
+      std::printf("[ %-40s ] round trip %.2g\n", case_label(c, m, type_name<T>()).c_str(), worst);
+      EXPECT_LE(worst, bound) << case_label(c, m, type_name<T>());
+    }
+  }
+}
+
+// |d(x, y)/d(s, t)| = F by central differences, away from the lines where the maps switch
+// formula (t = 1/2 and the switch height / angle), where they are continuous but not smooth.
+TEST(Maps, JacobianEqualsProjectedSolidAngle) {
+  for (const CapCase& c : cap_cases()) {
+    const CapGeometry g = make_cap_geometry(c.alpha, c.beta);
+    const double F = g.projected_solid_angle;
+    for (Map m : kProjectedMaps) {
+      auto map = [&](double s, double t) {
+        return m == Map::parallel ? parallel_map(g, s, t) : radial_map(g, s, t);
+      };
+      const double sw = m == Map::parallel ? g.parallel_switch : g.radial_switch;
+      const double h = 1e-6;
+      double worst = 0;
+      for (int i = 0; i < 24; ++i)
+        for (int j = 0; j < 24; ++j) {
+          const double s = 0.03 + 0.94 * i / 23, t = 0.03 + 0.94 * j / 23;
+          const double area = std::fabs(2 * t - 1) * F / 2;
+          if (g.config == Configuration::ellipse_lune && std::fabs(area - sw) < 4 * h * F) continue;
+          const PlanePoint a = map(s + h, t), b = map(s - h, t), cc = map(s, t + h), d = map(s, t - h);
+          // (gap, y) has the same |Jacobian| as (x, y) (x = sqrt(1-y^2) - gap) and keeps
+          // its precision in thin regions, where x - xe is a small difference.
+          using detail::right_gap;
+          const double xs = (right_gap(g, a) - right_gap(g, b)) / (2 * h), ys = (a.y - b.y) / (2 * h);
+          const double xt = (right_gap(g, cc) - right_gap(g, d)) / (2 * h), yt = (cc.y - d.y) / (2 * h);
+          worst = std::fmax(worst, std::fabs(std::fabs(xs * yt - xt * ys) / F - 1));
+        }
+      EXPECT_LT(worst, 1e-5) << c.name << "/" << map_name(m);
+    }
+  }
+}
+
+// The maps move continuously: across t = 1/2, across the switch, and as beta crosses the
+// configuration boundaries beta = alpha and beta = 0.
+TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
+  auto dist = [](const CapGeometry& g1, PlanePoint p, const CapGeometry& g2, PlanePoint q) {
+    return std::hypot((g1.xe + p.dx) - (g2.xe + q.dx), p.y - q.y);
+  };
+  for (const CapCase& c : cap_cases()) {
+    const CapGeometry g = make_cap_geometry(c.alpha, c.beta);
+    const double size = g.ay; // region scale
+    for (Map m : kProjectedMaps) {
+      auto map = [&](const CapGeometry& gg, double s, double t) {
+        return m == Map::parallel ? parallel_map(gg, s, t) : radial_map(gg, s, t);
+      };
+      for (double s : {0.0, 0.3, 0.7, 1.0}) {
+        EXPECT_LT(dist(g, map(g, s, 0.5 - 1e-12), g, map(g, s, 0.5 + 1e-12)), 1e-9 * size) << c.name;
+        if (g.config == Configuration::ellipse_lune && g.half_ellipse > 0) {
+          // Both formulas at the switch area give the same point.
+          int it = 0;
+          const PlanePoint p = m == Map::parallel ? detail::parallel_lower_band(g, s, g.parallel_switch, &it)
+                                                  : detail::radial_circle_sector(g, s, g.radial_switch, &it);
+          const PlanePoint q = m == Map::parallel
+                                   ? detail::parallel_ellipse_band(g, s, g.parallel_switch,
+                                                                   1 - 2 * g.parallel_switch / g.projected_solid_angle, &it)
+                                   : detail::radial_ellipse_sector(g, s, g.radial_switch);
+          // tolerance: 1e-9 of the region, or 1e-12 of the map's slope in t there (a thin
+          // ellipse makes the map steep: a t-ulp then moves the point by more than 1e-9)
+          const double t = 0.5 + (m == Map::parallel ? g.parallel_switch : g.radial_switch) /
+                                     g.projected_solid_angle;
+          const double slope = dist(g, map(g, s, t + 1e-7), g, map(g, s, t - 1e-7)) / 2e-7;
+          EXPECT_LT(dist(g, p, g, q), 1e-9 * size + 1e-12 * slope)
+              << c.name << "/" << map_name(m) << " s=" << s;
+        }
+      }
+    }
+  }
+  for (double alpha : {0.00465, 0.5, 1.4}) {
+    for (double b0 : {alpha, 0.0}) {
+      const double d = 1e-12 * alpha;
+      const CapGeometry lo = make_cap_geometry(alpha, b0 - d), hi = make_cap_geometry(alpha, b0 + d);
+      for (Map m : kProjectedMaps)
+        for (double s : {0.1, 0.5, 0.9})
+          for (double t : {0.05, 0.3, 0.6, 0.95}) {
+            const PlanePoint p = m == Map::parallel ? parallel_map(lo, s, t) : radial_map(lo, s, t);
+            const PlanePoint q = m == Map::parallel ? parallel_map(hi, s, t) : radial_map(hi, s, t);
+            EXPECT_LT(dist(lo, p, hi, q), 1e-5 * std::sin(alpha))
+                << "alpha=" << alpha << " beta=" << b0 << " " << map_name(m) << " s=" << s
+                << " t=" << t;
+          }
+    }
+  }
+}
+
+// alpha in {1e-6, sun, 0.5, pi/2 - 1e-6, pi/2}, beta at and next to -alpha, 0, alpha,
+// pi/2: never NaN or inf, never outside, never below the horizon.
+TYPED_TEST(Maps, EdgeSweep) {
+  using T = TypeParam;
+  int checked = 0;
+  for (double a : {1e-6, 0.00465, 0.5, kHalfPi - 1e-6, kHalfPi}) {
+    const T at = T(a);
+    std::vector<T> betas;
+    for (double b0 : {-a, 0.0, a, kHalfPi}) {
+      const T bt = T(std::fmin(b0, kHalfPi));
+      betas.insert(betas.end(), {bt, std::nextafter(bt, T(-2)), std::nextafter(bt, T(2))});
+    }
+    for (T b : betas) {
+      const auto cap = ProjectedCap<T>::local(at, b);
+      if (!cap.valid()) continue; // nextafter(pi/2) beyond the accepted range
+      for (Map m : kAllMaps)
+        for (double s : {0.0, 0.5, 1 - 0x1p-24, 1.0})
+          for (double t : {0.0, 0.5, 1 - 0x1p-24, 1.0}) {
+            const DirectionSample<T> ds = cap.sample(m, {T(s), T(t)});
+            ++checked;
+            ASSERT_TRUE(std::isfinite(ds.local.x) && std::isfinite(ds.local.y) &&
+                        std::isfinite(ds.local.z) && std::isfinite(ds.pdf))
+                << "alpha=" << a << " beta=" << b << " " << map_name(m) << " s=" << s << " t=" << t;
+            if (cap.empty()) continue;
+            if (m != Map::cone) {
+              ASSERT_GE(ds.local.z, T(0));
+            }
+            ASSERT_LE(double(cap_excess(cap.geometry().beta, cap.geometry().alpha, ds.local)),
+                      cap_tolerance<T>(cap.geometry().alpha, cap.geometry().beta))
+                << "alpha=" << a << " beta=" << b << " " << map_name(m) << " s=" << s << " t=" << t;
+          }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+// The one-dimensional inversions converge in a bounded number of steps (safeguarded Newton
+// from a shape-aware guess); measured maxima over a dense sweep are below these bounds.
+TEST(Maps, InversionIterationsAreBounded) {
+  int worst_par = 0, worst_rad = 0;
+  nusselt::Pcg32 rng(3);
+  for (int k = 0; k < 4000; ++k) {
+    const double alpha = k % 4 == 0 ? 0.00465 : 0.001 + 1.569 * rng.next_double();
+    const double beta = -alpha + (kHalfPi + alpha) * std::pow(rng.next_double(), 2);
+    const CapGeometry g = make_cap_geometry(alpha, beta);
+    for (int i = 0; i < 16; ++i) {
+      const double s = rng.next_double(), t = rng.next_double();
+      int it = 0;
+      parallel_map(g, s, t, &it);
+      worst_par = std::max(worst_par, it);
+      radial_map(g, s, t, &it);
+      worst_rad = std::max(worst_rad, it);
+    }
+  }
+  std::printf("max inversion steps: parallel %d, radial %d\n", worst_par, worst_rad);
+  EXPECT_LE(worst_par, 24);
+  EXPECT_LE(worst_rad, 24);
+}
+
+TEST(Maps, InsideTheSphereIsCosineWeightedHemisphere) {
+  const auto cap = ProjectedCap<double>::sphere({0, 0, 0}, 2.0, {0.5, 0, 0}, {0, 0, 1});
+  ASSERT_EQ(cap.configuration(), Configuration::inside);
+  EXPECT_DOUBLE_EQ(cap.projected_solid_angle(), kPi);
+  EXPECT_DOUBLE_EQ(cap.solid_angle(), 4 * kPi);
+  for (Map m : kProjectedMaps) {
+    const auto ds = cap.sample(m, {0.3, 0.8});
+    EXPECT_GE(ds.direction.z, 0.0);
+    EXPECT_NEAR(ds.pdf, ds.direction.z / kPi, 1e-15);
+  }
+  EXPECT_NEAR(cap.sample(Map::cone, {0.3, 0.8}).pdf, 1 / (4 * kPi), 1e-15);
+}
+
+TEST(Maps, EmptyCapReturnsTheNormalWithZeroPdf) {
+  const auto cap = ProjectedCap<float>::local(0.2f, -0.5f);
+  const auto ds = cap.sample(Map::radial, {0.5f, 0.5f});
+  EXPECT_EQ(ds.pdf, 0.0f);
+  EXPECT_EQ(ds.direction.z, 1.0f);
+}
+
+} // namespace

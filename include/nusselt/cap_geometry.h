@@ -70,6 +70,7 @@ struct CapGeometry {
   double cos2_alpha = 1;          // 1 - ay^2
   double ay2_minus_ax = 0;        // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
   double sin_alpha_minus_abs_beta = 0; // sin(alpha - |beta|)
+  double cos_alpha_minus_cos_beta = 0;  // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
   double xl = 0, yl = 0;          // tangency point of ellipse and unit circle
   double phi_l = 0;               // its polar angle about the ellipse centre
   double psi_l = 0;               // its polar angle about the origin
@@ -94,13 +95,28 @@ NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, doubl
 }
 
 // Gap between the ellipse's right arc and the unit circle at height y (the lune width when
-// y <= yl): w = kappa - g(y) + ax g(y/ay), regrouped as
-//   w = kappa + [ay^2 g(y/ay) - g(y)] - (ay^2 - ax) g(y/ay)
-// so that a sliver of a lune (beta -> -alpha) is not the difference of two large gaps.
+// y <= yl). (sqrt(1-y^2) - xe)^2 - x_ell(y)^2 is the perfect square (cos(beta) c - cos(alpha))^2,
+// c = sqrt(1 - y^2), zero at the tangency height yl; with cos(b) c - cos(a) =
+// cos(b) (yl^2 - y^2) / (c + xl):
+//   w = cos^2(beta) (yl - y)^2 (yl + y)^2 / ((c + xl)^2 (c - xe + x_ell(y)))
+// Every factor is positive: exact up to the cusp, where the difference of the two curves
+// would leave only rounding noise (and a height z = sqrt(2 w) of sqrt(noise)).
+// Ellipse case (beta >= alpha, c < xl): the same square, with cos(a) - cos(b) c written as
+// a sum of non-negative terms.
+// half = x_ell(y) and c = sqrt(1 - y^2) are passed by callers that know them more exactly
+// than a rounded y tells (near the top of a large ellipse, y -> 1).
+NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
+                                                     double c) {
+  const double to_circle = g.eps - y * y / (1 + c); // c - xe
+  // |cos(b) c - cos(a)|: ellipse case (c < xl): (cos a - cos b) + cos(b) y^2 / (1 + c), both >= 0
+  const bool whole = g.config == Configuration::ellipse || g.config == Configuration::inside;
+  const double num = whole ? g.cos_alpha_minus_cos_beta + g.cos_beta * y * y / (1 + c)
+                           : g.cos_beta * ::fabs(g.yl - y) * (g.yl + y) / (c + g.xl);
+  return num * num / (to_circle + half);
+}
+
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y) {
-  const double v = ::fmin(1.0, y / g.ay);
-  return g.kappa + scaled_circle_gap_difference(y, g.ay, g.cos2_alpha) -
-         g.ay2_minus_ax * circle_gap(v);
+  return ellipse_circle_gap(g, y, ellipse_half_width(g, y), ::sqrt((1 - y) * (1 + y)));
 }
 
 // ApE(y) = ax ay I(y/ay, 1): area between x = xe and the ellipse's right arc, heights 0..y.
@@ -141,6 +157,7 @@ NUSSELT_HOST_DEVICE inline double circle_radius(const CapGeometry& g, double cos
 // Distance from the ellipse centre to the ellipse along angle theta:
 // r_e = ax / sqrt(cos^2 + sin^2(beta) sin^2).
 NUSSELT_HOST_DEVICE inline double ellipse_radius(const CapGeometry& g, double sin_t, double cos_t) {
+  if (g.ax == 0) return 0; // beta = 0: the ellipse is a segment
   return g.ax / ::sqrt(cos_t * cos_t + g.abs_sin_beta * g.abs_sin_beta * sin_t * sin_t);
 }
 
@@ -212,6 +229,7 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
                    (g.cos_beta + g.cos_alpha) / (g.sin_alpha + g.abs_sin_beta);
   if (beta >= alpha) {
     g.config = Configuration::ellipse;
+    g.cos_alpha_minus_cos_beta = 2 * ::sin((alpha + beta) / 2) * ::sin((beta - alpha) / 2);
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.projected_solid_angle = 2 * g.half_ellipse;
     return g;
@@ -227,33 +245,22 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   g.half_lune = lune_sweep_area(g, g.yl);
   if (g.config == Configuration::ellipse_lune) {
     g.half_ellipse = kPi * g.ax * g.ay / 2;
-    g.parallel_switch = circle_sweep_area(g, g.yl) + ellipse_sweep_area(g, g.yl);
+    g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, g.yl);
     g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
   return g;
 }
 
-// The unit disk (cosine-weighted hemisphere): the policy for a point inside the sphere.
+// The policy for a point inside (or on) the sphere: every direction sees the light, so the
+// projected maps sample the whole unit disk (the cosine-weighted hemisphere, F = pi) - the
+// projection of the hemispherical cap about the normal - and the cone strategy samples the
+// whole sphere of directions uniformly (solid angle 4 pi).
 NUSSELT_HOST_DEVICE inline CapGeometry make_inside_geometry() {
-  CapGeometry g;
+  CapGeometry g = make_cap_geometry(kHalfPi, kHalfPi);
   g.config = Configuration::inside;
-  g.alpha = kPi; // the "cap" is the whole sphere of directions
-  g.beta = kHalfPi;
-  g.sin_alpha = 0;
-  g.cos_alpha = -1;
-  g.sin_beta = 1;
-  g.cos_beta = 0;
-  g.abs_sin_beta = 1;
   g.one_minus_cos_alpha = 2;
   g.solid_angle = 4 * kPi;
-  g.xe = 0;
-  g.eps = 1;
-  g.one_minus_xe2 = 1;
-  g.ax = g.ay = 1;
-  g.kappa = 0;
-  g.half_ellipse = kPi / 2;
-  g.projected_solid_angle = kPi;
   return g;
 }
 

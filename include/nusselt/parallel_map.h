@@ -46,15 +46,21 @@ namespace detail {
 
 // Upper band of the ellipse, where the sweep area is 2 ApE(y) + L and the chord spans the
 // whole ellipse: the ellipse case, the inside case, and ellipse+lune above y = yl.
+// z^2 = (gap to the right circle)(gap to the left circle), each a chord part plus an
+// ellipse-to-circle gap.
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
                                                             double area, double u_comp, int* it) {
-  const double c = 2 * (area - g.half_lune) / (g.ax * g.ay);
-  const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c
-  const BandAngle b = solve_ellipse_band(c, c_comp);
+  const double c2 = 2 * (area - g.half_lune) / (g.ax * g.ay);
+  const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c2
+  const BandAngle b = solve_ellipse_band(c2, c_comp);
   *it = b.iterations;
   const double half = g.ax * b.cos_phi;
   const double y = g.ay * b.sin_phi;
-  return {(2 * s - 1) * half, y, 2 * (1 - s) * half + ellipse_circle_gap(g, y)};
+  // 1 - y^2 = cos^2(alpha) + (ay cos(phi))^2: exact even where y rounds towards 1
+  const double c = ::sqrt(g.cos2_alpha + sqr(g.ay * b.cos_phi));
+  const double right = 2 * (1 - s) * half + ellipse_circle_gap(g, y, half, c);
+  const double left = 2 * s * half + left_gap(g, c, half);
+  return {(2 * s - 1) * half, y, right * left};
 }
 
 // Ellipse+lune below y = yl: chord from the ellipse's left arc to the circle.
@@ -62,17 +68,25 @@ NUSSELT_HOST_DEVICE inline double lower_band_width(const CapGeometry& g, double 
   return (g.eps - circle_gap(y)) + ellipse_half_width(g, y);
 }
 
+// ApC(y) + ApE(y), written as lune + whole ellipse chord so that at y = yl it equals the
+// switch area 2 ApE(yl) + L bit for bit (the map is continuous across the switch).
+NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y) {
+  return lune_sweep_area(g, y) + 2 * ellipse_sweep_area(g, y);
+}
+
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_lower_band(const CapGeometry& g, double s,
                                                           double area, int* it) {
   const Solve r = solve_increasing(
       [&g](double y, double* d) {
         *d = lower_band_width(g, y);
-        return circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
+        return lower_band_area(g, y);
       },
       area, 0.0, g.yl, g.yl * area / g.parallel_switch);
   *it = r.iterations;
-  const double width = lower_band_width(g, r.x);
-  return {-ellipse_half_width(g, r.x) + s * width, r.x, (1 - s) * width};
+  const double y = r.x, half = ellipse_half_width(g, y);
+  const double width = (g.eps - circle_gap(y)) + half;
+  const double c = ::sqrt((1 - y) * (1 + y));
+  return {-half + s * width, y, (1 - s) * width * (s * width + left_gap(g, c, half))};
 }
 
 // Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
@@ -86,8 +100,10 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_lune(const CapGeometry& g, double
       },
       area, 0.0, g.yl, g.yl * (1 - ::sqrt(u_comp)));
   *it = r.iterations;
-  const double width = ::fmax(0.0, ellipse_circle_gap(g, r.x));
-  return {ellipse_half_width(g, r.x) + s * width, r.x, (1 - s) * width};
+  const double y = r.x, half = ellipse_half_width(g, y);
+  const double c = ::sqrt((1 - y) * (1 + y));
+  const double width = ellipse_circle_gap(g, y, half, c);
+  return {half + s * width, y, (1 - s) * width * (c + g.xe + half + s * width)};
 }
 
 } // namespace detail
@@ -131,11 +147,11 @@ NUSSELT_HOST_DEVICE inline Vec2<double> parallel_map_inverse(const CapGeometry& 
     area = 2 * ellipse_sweep_area(g, y) + g.half_lune;
     if (half > 0) s = (p.dx + half) / (2 * half);
   } else if (g.config == Configuration::ellipse_lune || g.config == Configuration::lune) {
-    // The chord ends on the circle: s from the gap, 1 - gap / width (no cancellation).
+    // The chord ends on the circle: s = 1 - gap / width, the gap from the height.
     const bool lune = g.config == Configuration::lune;
-    area = lune ? lune_sweep_area(g, y) : circle_sweep_area(g, y) + ellipse_sweep_area(g, y);
+    area = lune ? lune_sweep_area(g, y) : lower_band_area(g, y);
     const double width = lune ? ellipse_circle_gap(g, y) : lower_band_width(g, y);
-    if (width > 0) s = 1 - p.gap / width;
+    if (width > 0) s = 1 - right_gap(g, p) / width;
   } else {
     return {0.5, 0.5};
   }

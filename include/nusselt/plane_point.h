@@ -7,39 +7,49 @@
 
 namespace nusselt {
 
-// (xe + dx, y) in the tangent plane; gap = sqrt(1 - y^2) - x >= 0, the horizontal distance
-// to the unit circle, computed by each map without cancellation where it matters (the
-// height above the horizon, z, is built from it: math.md §8).
+// (xe + dx, y) in the tangent plane, with z2 = 1 - x^2 - y^2, the squared height of the
+// direction above the horizon. Each map computes z2 as a product of gaps that never cancel
+// (math.md §8: z = sqrt(1 - x^2 - y^2) would lose everything near the horizon).
 struct PlanePoint {
-  double dx, y, gap;
+  double dx, y, z2;
 };
 
 namespace detail {
 
-// gap from the offsets alone: sqrt(1-y^2) - xe - dx = eps - g(y) - dx.
-NUSSELT_HOST_DEVICE inline double gap_to_circle(const CapGeometry& g, double dx, double y) {
-  return g.eps - circle_gap(y) - dx;
+// Horizontal gap from the ellipse's left arc to the unit circle's left side:
+// (c + xe)^2 - x_ell^2 = (cos(beta) c + cos(alpha))^2, c = sqrt(1 - y^2), so
+// c + xe - x_ell = (cos(beta) c + cos(alpha))^2 / (c + xe + x_ell)  (no cancellation).
+NUSSELT_HOST_DEVICE inline double left_gap(const CapGeometry& g, double c, double half) {
+  const double n = g.cos_beta * c + g.cos_alpha;
+  return n * n / (c + g.xe + half);
+}
+
+// Horizontal gap from a point back to the circle's right side, sqrt(1 - y^2) - x, from the
+// height: z^2 / (sqrt(1 - y^2) + x) (exact near the right horizon).
+NUSSELT_HOST_DEVICE inline double right_gap(const CapGeometry& g, const PlanePoint& p) {
+  const double c = ::sqrt((1 - p.y) * (1 + p.y)), x = g.xe + p.dx;
+  return c + x > 0.25 ? p.z2 / (c + x) : c - x;
 }
 
 } // namespace detail
 
-// Plane point -> unit direction in the local frame (z = normal, x towards the cap).
-// z^2 = 1 - x^2 - y^2 = (c - x)(c + x) with c = sqrt(1 - y^2) and c - x = gap.
+// Plane point -> unit direction in the local frame (z = normal, x towards the cap). The
+// final normalisation removes the few-ulp length error of heights evaluated at rounded
+// coordinates (it changes no component by more than an ulp of the largest one).
 NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g, PlanePoint p) {
   const double x = g.xe + p.dx;
-  const double gap = ::fmax(0.0, p.gap); // rounding only: maps return gap >= 0 exactly
-  const double z = ::sqrt(gap * ::fmax(0.0, gap + 2 * x));
-  return {x, p.y, z};
+  const double z = ::sqrt(::fmax(0.0, p.z2)); // z2 >= 0 up to rounding
+  const double inv = 1 / ::sqrt(x * x + p.y * p.y + z * z);
+  return {x * inv, p.y * inv, z * inv};
 }
 
-// Local direction -> plane offsets. The gap to the circle comes from the height:
-// gap = z^2 / (sqrt(1 - y^2) + x), exact however thin the region; dx = (eps - g(y)) - gap.
+// Local unit direction -> plane offsets. dx = (eps - g(y)) - gap with the gap to the circle
+// from the height, z^2 / (sqrt(1 - y^2) + x): exact however thin the region.
 NUSSELT_HOST_DEVICE inline PlanePoint direction_to_plane(const CapGeometry& g, Vec3<double> w) {
-  const double cy = ::sqrt((1 - w.y) * (1 + w.y));
-  const double sum = cy + w.x;
-  if (!(sum > 0.25)) return {w.x - g.xe, w.y, cy - w.x}; // far side of the disk: no thin region
-  const double gap = w.z * w.z / sum;
-  return {(g.eps - detail::circle_gap(w.y)) - gap, w.y, gap};
+  const double c = ::sqrt((1 - w.y) * (1 + w.y));
+  const double z2 = w.z * w.z;
+  if (!(c + w.x > 0.25)) return {w.x - g.xe, w.y, z2}; // far side of the disk: no thin region
+  return {(g.eps - detail::circle_gap(w.y)) - z2 / (c + w.x), w.y, z2};
 }
 
 } // namespace nusselt

@@ -8,21 +8,42 @@
 namespace nusselt {
 namespace detail {
 
+// Squared height at distance r along a ray from the ellipse centre: 1 - |P + r e|^2 has the
+// roots r_c (forwards) and -r_b (r_b: distance to the circle backwards), so
+// z^2 = (r_c - r)(r + r_b) = (r_c^2 - r^2) / (r_c + r) (r + r_b).
+NUSSELT_HOST_DEVICE inline double ray_height2(double r, double rc, double rb, double rc2_minus_r2) {
+  return rc2_minus_r2 / (rc + r) * (r + rb);
+}
+
+// Height of the cap's rim above the point of the ellipse at scaled angle theta':
+// |z_E| = |sin(alpha - |beta|) - sin(alpha) cos(beta) (1 - cos theta')|.
+NUSSELT_HOST_DEVICE inline double rim_height(const CapGeometry& g, double one_minus_cos_tp) {
+  return g.sin_alpha_minus_abs_beta - g.sin_alpha * g.cos_beta * one_minus_cos_tp;
+}
+
 // Ellipse sectors in scaled coordinates, where the sector area (ax ay / 2) theta' is linear
 // in the angle theta': closed form. Used by the ellipse and inside cases and above the
-// switch angle of ellipse+lune.
+// switch angle of ellipse+lune. Height: r_c^2 - r^2 = (r_c^2 - r_e^2) + (1 - s) r_e^2, with
+// r_c - r_e = z_E^2 / (r_e + r_b).
 NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g, double s,
                                                             double area) {
-  const double theta = 2 * (area - g.half_lune) / (g.ax * g.ay);
-  const double r = ::sqrt(s);
-  const double dx = g.ax * r * ::cos(theta);
-  const double y = g.ay * r * ::sin(theta);
-  return {dx, y, gap_to_circle(g, dx, y)};
+  const double tp = 2 * (area - g.half_lune) / (g.ax * g.ay);
+  const double rs = ::sqrt(s);
+  const double dx = g.ax * rs * ::cos(tp), y = g.ay * rs * ::sin(tp);
+  const double r = ::sqrt(dx * dx + y * y);
+  if (!(r > 0)) return {dx, y, g.one_minus_xe2};
+  const double ct = dx / r;
+  const double rc = circle_radius(g, ct), rb = circle_radius(g, -ct);
+  const double re = r / rs;
+  const double ze = rim_height(g, one_minus_cos(tp));
+  const double width2 = ze * ze / (re + rb) * (rc + re);
+  return {dx, y, ray_height2(r, rc, rb, width2 + (1 - s) * re * re)};
 }
 
 // Ellipse+lune below the switch angle: the sector reaches the circle. With psi the polar
 // angle about the origin of the circle point, its area is Kepler's equation
 // (psi - xe sin psi)/2 = area, solved with a cubic guess (psi^3/6 + eps psi = 2 area).
+// With lambda = sqrt(s) = r / r_c: z^2 = (1 - lambda)((1 - xe^2) + lambda r_c^2).
 NUSSELT_HOST_DEVICE inline PlanePoint radial_circle_sector(const CapGeometry& g, double s,
                                                            double area, int* it) {
   const double guess = monotone_cubic_root(6 * g.eps, -12 * area);
@@ -34,19 +55,18 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_circle_sector(const CapGeometry& g,
       },
       area, 0.0, g.psi_l, guess);
   *it = r.iterations;
-  const double lambda = ::sqrt(s);                          // r / r_c
-  const double qx = g.eps - one_minus_cos(r.x);             // cos psi - xe
+  const double lambda = ::sqrt(s);
+  const double qx = g.eps - one_minus_cos(r.x); // cos psi - xe
   const double qy = ::sin(r.x);
-  const double dx = lambda * qx, y = lambda * qy;
-  return {dx, y, gap_to_circle(g, dx, y)};
+  const double rc2 = qx * qx + qy * qy;
+  return {lambda * qx, lambda * qy, (1 - lambda) * (g.one_minus_xe2 + lambda * rc2)};
 }
 
 // Radii along angle theta of the lune, with r_c^2 - r_e^2 free of cancellation: the rim
-// point on the ellipse lifts to height z_E = sin(alpha - |beta|) - sin(alpha) cos(beta)
-// (1 - cos theta'), theta' its scaled angle, and 1 - |P + r e|^2 vanishes at r_c, so
-// r_c - r_e = z_E^2 / (r_e + r_c + 2 xe cos theta).
+// point on the ellipse lifts to the rim height z_E (rim_height), so r_c - r_e =
+// z_E^2 / (r_e + r_b) (ray_height2 at r = r_e).
 struct LuneRay {
-  double sin_t, cos_t, rc, re, width2; // width2 = r_c^2 - r_e^2
+  double sin_t, cos_t, rc, rb, re, width2; // width2 = r_c^2 - r_e^2; rb = backwards to circle
 };
 
 NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) {
@@ -54,10 +74,13 @@ NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) 
   l.sin_t = ::sin(theta);
   l.cos_t = ::cos(theta);
   l.rc = circle_radius(g, l.cos_t);
+  l.rb = circle_radius(g, -l.cos_t);
   l.re = ellipse_radius(g, l.sin_t, l.cos_t);
-  const double sp = l.re * l.sin_t / g.ay, cp = l.re * l.cos_t / g.ax; // sin, cos theta'
-  const double ze = g.sin_alpha_minus_abs_beta - g.sin_alpha * g.cos_beta * sp * sp / (1 + cp);
-  l.width2 = ze * ze / (l.re + l.rc + 2 * g.xe * l.cos_t) * (l.rc + l.re);
+  // sin, cos of theta' (tan theta' = |sin beta| tan theta), without dividing by ax
+  const double q = 1 / ::sqrt(l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t);
+  const double sp = g.abs_sin_beta * l.sin_t * q, cp = l.cos_t * q;
+  const double ze = rim_height(g, sp * sp / (1 + cp));
+  l.width2 = ze * ze / (l.re + l.rb) * (l.rc + l.re);
   return l;
 }
 
@@ -90,11 +113,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
   *it = r.iterations;
   const LuneRay l = lune_ray(g, r.x);
   const double rad = ::sqrt(l.re * l.re + s * l.width2);
-  const double dx = rad * l.cos_t, y = rad * l.sin_t;
-  // Height from the radial gap: r_c - r = (1 - s) width2 / (r_c + r),
-  // z^2 = (r_c - r)(r + r_c + 2 xe cos theta); horizontal gap = z^2 / (sqrt(1 - y^2) + x).
-  const double z2 = (1 - s) * l.width2 / (l.rc + rad) * (rad + l.rc + 2 * g.xe * l.cos_t);
-  return {dx, y, z2 / (::sqrt((1 - y) * (1 + y)) + g.xe + dx)};
+  return {rad * l.cos_t, rad * l.sin_t, ray_height2(rad, l.rc, l.rb, (1 - s) * l.width2)};
 }
 
 } // namespace detail
@@ -143,13 +162,11 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
     area = circle_sector_area(g, st, ct);
     s = r2 / (rc * rc);
   } else if (g.config == Configuration::lune) {
-    // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), with r_c - r from the height (see radial_lune).
+    // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), r_c - r = z^2 / (r + r_b) from the height.
     const LuneRay l = lune_ray(g, theta);
     const double rr = ::sqrt(p.dx * p.dx + y * y);
-    const double x = g.xe + p.dx, z2 = p.gap * (::sqrt((1 - y) * (1 + y)) + x);
-    const double rc_minus_r = z2 / (rr + l.rc + 2 * g.xe * l.cos_t);
     area = lune_sector_area(g, l);
-    s = l.width2 > 0 ? 1 - rc_minus_r * (l.rc + rr) / l.width2 : 0.5;
+    s = l.width2 > 0 ? 1 - p.z2 / (rr + l.rb) * (l.rc + rr) / l.width2 : 0.5;
   } else {
     return {0.5, 0.5};
   }

@@ -56,14 +56,17 @@ NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
 // unless a -> 1, where it is regrouped so that every term carries the factor 1 - a^2.
 NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, double a,
                                                                     double one_minus_a2) {
-  const double v = y / a;
+  if (!(one_minus_a2 > 0)) return 0; // a = 1: the two areas coincide
+  const double v = ::fmin(1.0, y / a);
   if (v > 0.5 && one_minus_a2 > 0.25) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
   if (v > 0.5) {
     // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 - a^2):
     // a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 = (1-a^2)(1+a+a^2)/(1+a),
     // asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
     const double e = one_minus_a2, a2 = a * a;
-    const double cv = ::sqrt((1 - v) * (1 + v)), cy = ::sqrt((1 - y) * (1 + y));
+    // c_y = sqrt(1 - a^2 v^2) = sqrt(c_v^2 + v^2 (1 - a^2)): consistent with c_v even when a
+    // rounds to 1 while 1 - a^2 does not.
+    const double cv = ::sqrt((1 - v) * (1 + v)), cy = ::sqrt(cv * cv + v * v * e);
     return e * (-a * v + a * v * (1 + a2 - a2 * v * v) / (2 * (a2 * cv + cy)) +
                 (1 + a + a2) / (2 * (1 + a)) * ::asin(v)) -
            ::asin(v * e / (cy + a * cv)) / 2;
@@ -86,8 +89,9 @@ NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, do
 // s_v = sqrt(1 - v^2), s_y = sqrt(1 - y^2): positive, no cancellation.
 NUSSELT_HOST_DEVICE inline double scaled_circle_gap_difference(double y, double a,
                                                                double one_minus_a2) {
+  if (!(one_minus_a2 > 0)) return 0;
   const double v = ::fmin(1.0, y / a);
-  const double sv = ::sqrt((1 - v) * (1 + v)), sy = ::sqrt((1 - y) * (1 + y));
+  const double sv = ::sqrt((1 - v) * (1 + v)), sy = ::sqrt(sv * sv + v * v * one_minus_a2);
   return y * y * v * v * one_minus_a2 / ((1 + sv) * (1 + sy) * (sy + sv));
 }
 
