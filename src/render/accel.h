@@ -1,0 +1,23 @@
+// Ray casts through Embree 3 (internal). Meshes are Embree triangles; spheres are an exact
+// user geometry intersected in double precision. Hit distances are refined in double.
+#pragma once
+#include "scene.h"
+
+namespace nusselt::render {
+
+struct Hit {
+  double t = 0;
+  int shape = -1;
+  V3 p; // hit point
+  V3 n; // geometric normal (after flip_normals): the emitting / front side
+  int prim = 0;
+};
+
+bool intersect(const Scene& s, V3 o, V3 d, Hit* hit);
+bool occluded(const Scene& s, V3 o, V3 d, double tmax);
+
+// Distance along unit d from o to the sphere (nearest root > 0); the closest-approach
+// distance when d grazes the rim in rounding.
+double sphere_distance(V3 c, double r, V3 o, V3 d);
+
+} // namespace nusselt::render

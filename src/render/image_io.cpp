@@ -1,0 +1,183 @@
+// Image files: OpenEXR (float RGB), PFM and 8-bit sRGB PNG; all written atomically.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <stb/stb_image_write.h>
+
+#include <common/array_io.h>
+
+#include "render.h"
+
+namespace nusselt::render {
+namespace {
+
+// OpenEXR output stream into memory, so the bytes go through write_file_atomic.
+class MemoryOStream : public Imf::OStream {
+public:
+  MemoryOStream() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override {
+    if (pos_ + size_t(n) > data_.size()) data_.resize(pos_ + size_t(n));
+    std::memcpy(&data_[pos_], c, size_t(n));
+    pos_ += size_t(n);
+  }
+  uint64_t tellp() override { return pos_; }
+  void seekp(uint64_t pos) override { pos_ = size_t(pos); }
+  const std::string& data() const { return data_; }
+
+private:
+  std::string data_;
+  size_t pos_ = 0;
+};
+
+void check(const Image& im, const std::string& path) {
+  if (im.width <= 0 || im.height <= 0 || im.rgb.size() != size_t(im.width) * size_t(im.height) * 3)
+    throw std::runtime_error(path + ": image has inconsistent size");
+}
+
+std::string exr_bytes(const Image& im) {
+  Imf::Header header(im.width, im.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  const char* names[3] = {"R", "G", "B"};
+  for (const char* n : names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
+  Imf::FrameBuffer fb;
+  const size_t xs = 3 * sizeof(float), ys = xs * size_t(im.width);
+  for (int c = 0; c < 3; ++c)
+    fb.insert(names[c], Imf::Slice(Imf::FLOAT, (char*)(im.rgb.data() + c), xs, ys));
+  MemoryOStream os;
+  {
+    Imf::OutputFile file(os, header);
+    file.setFrameBuffer(fb);
+    file.writePixels(im.height);
+  }
+  return os.data();
+}
+
+std::string pfm_bytes(const Image& im) {
+  std::string s = "PF\n" + std::to_string(im.width) + " " + std::to_string(im.height) + "\n-1.0\n";
+  const size_t row = size_t(im.width) * 3;
+  for (int y = im.height - 1; y >= 0; --y)
+    s.append(reinterpret_cast<const char*>(im.rgb.data() + size_t(y) * row), row * sizeof(float));
+  return s;
+}
+
+unsigned char to_srgb8(float v) {
+  double x = std::isfinite(v) ? std::min(1.0, std::max(0.0, double(v))) : 0.0;
+  x = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+  return (unsigned char)std::lround(x * 255);
+}
+
+void append_to_string(void* ctx, void* data, int size) {
+  static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size_t(size));
+}
+
+std::string png_bytes(const Image& im, const std::string& path) {
+  std::vector<unsigned char> px(im.rgb.size());
+  for (size_t i = 0; i < px.size(); ++i) px[i] = to_srgb8(im.rgb[i]);
+  std::string out;
+  if (!stbi_write_png_to_func(append_to_string, &out, im.width, im.height, 3, px.data(),
+                              im.width * 3))
+    throw std::runtime_error(path + ": PNG encoding failed");
+  return out;
+}
+
+Image read_pfm(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open");
+  std::string magic;
+  int w = 0, h = 0;
+  double scale = 0;
+  f >> magic >> w >> h >> scale;
+  f.get();
+  if (!f || (magic != "PF" && magic != "Pf") || w <= 0 || h <= 0 || scale == 0)
+    throw std::runtime_error(path + ": not a PFM file");
+  const int ch = magic == "PF" ? 3 : 1;
+  std::vector<float> data(size_t(w) * size_t(h) * size_t(ch));
+  f.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size() * sizeof(float)));
+  if (!f) throw std::runtime_error(path + ": truncated PFM file");
+  if (scale > 0) { // big-endian
+    for (float& v : data) {
+      uint32_t u;
+      std::memcpy(&u, &v, 4);
+      u = __builtin_bswap32(u);
+      std::memcpy(&v, &u, 4);
+    }
+  }
+  Image im;
+  im.width = w, im.height = h;
+  im.rgb.resize(size_t(w) * size_t(h) * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c)
+        im.rgb[(size_t(y) * w + x) * 3 + c] =
+            data[(size_t(h - 1 - y) * w + x) * size_t(ch) + size_t(ch == 3 ? c : 0)];
+  return im;
+}
+
+Image read_exr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    Image im;
+    im.width = dw.max.x - dw.min.x + 1, im.height = dw.max.y - dw.min.y + 1;
+    im.rgb.assign(size_t(im.width) * size_t(im.height) * 3, 0.f);
+    const char* names[3] = {"R", "G", "B"};
+    const bool has_rgb = file.header().channels().findChannel("R") != nullptr;
+    const char* gray = file.header().channels().findChannel("Y") ? "Y" : "R";
+    Imf::FrameBuffer fb;
+    const size_t xs = 3 * sizeof(float), ys = xs * size_t(im.width);
+    for (int c = 0; c < 3; ++c) {
+      char* base = (char*)(im.rgb.data() + c) - dw.min.x * ptrdiff_t(xs) - dw.min.y * ptrdiff_t(ys);
+      fb.insert(has_rgb ? names[c] : gray, Imf::Slice(Imf::FLOAT, base, xs, ys, 1, 1, 0.0));
+    }
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return im;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": cannot read EXR: " + e.what());
+  }
+}
+
+} // namespace
+
+void write_image(const std::string& path, const Image& image) {
+  check(image, path);
+  const std::string ext = file_extension(path);
+  std::string bytes;
+  if (ext == ".exr") {
+    try {
+      bytes = exr_bytes(image);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": EXR encoding failed: " + e.what());
+    }
+  } else if (ext == ".pfm") {
+    bytes = pfm_bytes(image);
+  } else if (ext == ".png") {
+    bytes = png_bytes(image, path);
+  } else {
+    throw std::runtime_error(path + ": unknown image format '" + ext +
+                             "' (use .exr, .pfm or .png)");
+  }
+  try {
+    write_file_atomic(path, bytes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+Image read_image(const std::string& path) {
+  const std::string ext = file_extension(path);
+  if (ext == ".exr") return read_exr(path);
+  if (ext == ".pfm") return read_pfm(path);
+  throw std::runtime_error(path + ": cannot read images of type '" + ext + "' (use .exr or .pfm)");
+}
+
+} // namespace nusselt::render
