@@ -283,3 +283,53 @@ TEST(Maps, EmptyCapReturnsTheNormalWithZeroPdf) {
 }
 
 } // namespace
+
+namespace {
+
+// Inputs found by `nusselt selftest` and the fuzzers: each once gave NaN, inf, a negative
+// pdf, a direction outside the cap or pdf(direction) = 0 for a sampled direction.
+TEST(MapsRegression, AdversarialInputs) {
+  struct D {
+    double alpha, beta;
+    Map map;
+    double s, t;
+  };
+  const D cases[] = {
+      {0x1.5798eap-27, -1e-30, Map::parallel, 0.5, 0.5},
+      {0x1.19799812dea0fp-40, -0x1.ff90991d18f05p-42, Map::radial, 0.5, 0.5},
+      {0x1.19799812dea0fp-40, -0x1.ff90991d18f05p-42, Map::parallel, 0.5, 0.5},
+      {0x1.30be0ded288ccp-8, 0x1.49f31c68da367p+0, Map::parallel, 0x1.fffffffffffffp-1, 0x1.fffffffffffffp-1},
+      {0x1.0c6f7a0b5ed8bp-20, 0x1.0c6f7a38680fcp-20, Map::radial, 1.0, 0.5},
+      {0x1.a36e2eb1c432bp-14, -0x1.354147eae47e1p-17, Map::parallel, 0.5, 0x1.fffffffffffffp-1},
+      {0x1p-1074, 0.0, Map::parallel, 0.5, 0.5},
+  };
+  for (const D& d : cases) {
+    const auto cap = ProjectedCap<double>::local(d.alpha, d.beta);
+    const auto s = cap.sample(d.map, {d.s, d.t});
+    ASSERT_TRUE(std::isfinite(s.pdf) && s.pdf >= 0 && is_finite(s.direction)) << d.alpha << " " << d.beta;
+    if (cap.empty()) continue;
+    EXPECT_LE(double(cap_excess(cap.geometry().beta, cap.geometry().alpha, s.local)),
+              cap_tolerance<double>(cap.geometry().alpha, cap.geometry().beta));
+    if (s.local.z > 0) EXPECT_NEAR(cap.pdf(d.map, s.direction), s.pdf, 1e-12 * s.pdf);
+  }
+  // float: tiny caps whose F is not representable are empty, never inf/NaN
+  const auto tiny = ProjectedCap<float>::local(1e-30f, 0.5f);
+  EXPECT_TRUE(tiny.empty());
+  EXPECT_EQ(tiny.sample(Map::cone, {0.5f, 0.5f}).pdf, 0.0f);
+  const auto rim = ProjectedCap<float>::local(0x1.197994p-40f, 1e-3f);
+  const auto rs = rim.sample(Map::parallel, {0.5f, 0.5f});
+  EXPECT_EQ(rim.pdf(Map::parallel, rs.direction), rs.pdf);
+  // the inside policy at the poles of the disk: finite, unit, on the horizon
+  const auto in = ProjectedCap<double>::sphere({0, 0, 0.5}, 1.0, {0, 0, 0}, {0, 0, 1});
+  for (double t : {0.0, 1.0, 1e-300, 1 - 1e-16}) {
+    const auto s = in.sample(Map::parallel, {0.5, t});
+    EXPECT_TRUE(std::isfinite(s.pdf) && is_finite(s.direction));
+    EXPECT_NEAR(length(s.direction), 1.0, 1e-15);
+  }
+  // normals of tiny triangles: normalised without underflow
+  const auto w = ProjectedCap<double>::distant({0, 0, 1}, 0.1, {1e-200, 0, 1e-200});
+  ASSERT_TRUE(w.valid());
+  EXPECT_NEAR(length(w.frame().z), 1.0, 1e-15);
+}
+
+} // namespace

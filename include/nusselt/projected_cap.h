@@ -41,6 +41,15 @@ struct Frame {
 };
 
 namespace detail {
+// v / |v|, scaled first by its largest component so that |v| neither underflows nor
+// overflows (normals of tiny or huge triangles); the zero vector stays zero.
+NUSSELT_HOST_DEVICE inline Vec3<double> normalized(Vec3<double> v) {
+  const double m = ::fmax(::fabs(v.x), ::fmax(::fabs(v.y), ::fabs(v.z)));
+  if (!(m > 0)) return {0, 0, 0};
+  const Vec3<double> w = (1 / m) * v;
+  return (1 / length(w)) * w;
+}
+
 // Any unit vector orthogonal to unit n (Duff et al. 2017, branch on the sign of n.z).
 NUSSELT_HOST_DEVICE inline Vec3<double> any_orthonormal(Vec3<double> n) {
   const double sign = n.z >= 0 ? 1.0 : -1.0;
@@ -59,6 +68,7 @@ public:
   NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta) {
     ProjectedCap c;
     c.geo_ = make_cap_geometry(double(alpha), double(beta), &c.status_);
+    c.check_representable();
     return c;
   }
 
@@ -72,7 +82,8 @@ public:
     if (!(r > 0)) return c.fail(Status::nonpositive_radius);
     if (!c.set_normal(n)) return c;
     const Vec3<double> v = cd - pd;
-    const double d = length(v);
+    const double m = ::fmax(::fabs(v.x), ::fmax(::fabs(v.y), ::fabs(v.z)));
+    const double d = m > 0 ? m * length((1 / m) * v) : 0; // |v| without under/overflow
     if (d <= r) {
       c.geo_ = make_inside_geometry();
       c.frame_.x = detail::any_orthonormal(c.frame_.z);
@@ -81,7 +92,7 @@ public:
     }
     // alpha = asin(r/d) via atan2, exact near pi/2: cos(alpha) d = sqrt((d - r)(d + r)).
     const double alpha = ::atan2(r, ::sqrt((d - r) * (d + r)));
-    c.set_direction((1 / d) * v, alpha);
+    c.set_direction(detail::normalized(v), alpha);
     return c;
   }
 
@@ -93,10 +104,10 @@ public:
     if (!is_finite(dd) || !is_finite(a)) return c.fail(Status::not_finite);
     if (!(a > 0)) return c.fail(Status::nonpositive_radius);
     if (!(a <= kHalfPi)) return c.fail(Status::alpha_out_of_range);
-    const double len = length(dd);
-    if (!(len > 0)) return c.fail(Status::degenerate_direction);
+    const Vec3<double> ud = detail::normalized(dd);
+    if (!(length(ud) > 0.5)) return c.fail(Status::degenerate_direction);
     if (!c.set_normal(n)) return c;
-    c.set_direction((1 / len) * dd, a);
+    c.set_direction(ud, a);
     return c;
   }
 
@@ -160,11 +171,14 @@ public:
   }
 
   // Is local direction w inside the cap (ignoring the horizon)? 1 - w.c <= 1 - cos(alpha),
-  // as |w - c|^2 <= 4 sin^2(alpha/2), with 16 ulp of slack for directions on the rim.
+  // as the chord |w - c| <= 2 sin(alpha/2), with a slack of 8 ulps of T (absolute): a
+  // direction on the rim, rounded to T or rotated to world space, still counts as inside.
   NUSSELT_HOST_DEVICE bool in_cap(Vec3<double> w) const {
     if (geo_.config == Configuration::inside) return true;
     const Vec3<double> d = w - Vec3<double>{geo_.cos_beta, 0, geo_.sin_beta};
-    return dot(d, d) <= 2 * geo_.one_minus_cos_alpha * (1 + 16 * 2.220446049250313e-16);
+    const double ulp = sizeof(T) == 4 ? 1.1920928955078125e-07 : 2.220446049250313e-16;
+    const double chord = ::sqrt(2 * geo_.one_minus_cos_alpha) + 8 * ulp;
+    return dot(d, d) <= chord * chord;
   }
 
 private:
@@ -177,9 +191,9 @@ private:
   NUSSELT_HOST_DEVICE bool set_normal(Vec3<T> n) {
     const Vec3<double> nd = vec_cast<double>(n);
     if (!is_finite(nd)) return fail(Status::not_finite), false;
-    const double len = length(nd);
-    if (!(len > 0)) return fail(Status::degenerate_normal), false;
-    frame_.z = (1 / len) * nd;
+    const Vec3<double> un = detail::normalized(nd);
+    if (!(length(un) > 0.5)) return fail(Status::degenerate_normal), false;
+    frame_.z = un;
     return true;
   }
 
@@ -191,6 +205,19 @@ private:
     frame_.x = cb > 1e-300 ? (1 / cb) * proj : detail::any_orthonormal(frame_.z);
     frame_.y = cross(frame_.z, frame_.x);
     geo_ = make_cap_geometry(alpha, ::atan2(sb, cb), &status_);
+    check_representable();
+  }
+
+  // A cap whose projected solid angle is below T's smallest normal number contributes
+  // nothing T can hold, and 1/F would overflow: it is reported as invisible (empty).
+  // Then every pdf, cos/F and 1/solid angle is finite in T.
+  NUSSELT_HOST_DEVICE void check_representable() {
+    const double tiny = sizeof(T) == 4 ? 1.1754943508222875e-38 : 2.2250738585072014e-308;
+    if (geo_.visible() && geo_.config != Configuration::inside &&
+        !(geo_.projected_solid_angle >= tiny)) {
+      geo_.config = Configuration::invisible;
+      geo_.projected_solid_angle = 0;
+    }
   }
 
   // Cone frame about the cap centre c = (cos b, 0, sin b): e1 = y, e2 = (-sin b, 0, cos b).
