@@ -1,0 +1,1 @@
+<scene version="3.0.0"><bsdf type="diffuse" id="x"/><bsdf type="diffuse" id="x"/><shape type="cube"><ref id="y"/></shape>
