@@ -97,3 +97,14 @@ def test_world_matches_local_frame():
 def test_value_errors(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_float_rounds_u_first():
+    # dtype=float32 means the C++ float API: u is rounded to float before sampling, so
+    # float64 and float32 inputs of the same float values give the same result (guards the
+    # GCC 12 -O3 fold of double(float(x)) -> x; python/CMakeLists.txt works around it).
+    u = RNG.random((1000, 2))
+    for m in ("radial", "parallel", "cone"):
+        d1, p1 = nusselt.sample(0.4, 0.2, u, map=m)
+        d2, p2 = nusselt.sample(0.4, 0.2, u.astype(np.float32), map=m)
+        assert np.array_equal(d1, d2) and np.array_equal(p1, p2)

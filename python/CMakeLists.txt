@@ -1,0 +1,34 @@
+# The `nusselt` Python module (issue 6): pybind11 + Debian's python3 (docs/python.md).
+# Use from the build tree: PYTHONPATH=<build>/python /usr/bin/python3 -c "import nusselt".
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # The python3 first on PATH may be a pyenv one without numpy: prefer Debian's.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the nusselt module")
+endif()
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "nusselt: Python module skipped (python3 development files or pybind11 not found)")
+  return()
+endif()
+
+# NO_EXTRAS: no LTO (serial LTRANS on small CI machines; the loops are in one TU anyway).
+pybind11_add_module(nusselt_py NO_EXTRAS nusselt_module.cpp)
+target_link_libraries(nusselt_py PRIVATE nusselt::core nusselt_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12.2's SLP vectorizer folds double(float(x)) back to x for pairs of conversions
+  # (/tmp reproducer in docs/python.md): u would reach the core unrounded in float.
+  target_compile_options(nusselt_py PRIVATE -fno-tree-slp-vectorize)
+endif()
+set_target_properties(nusselt_py PROPERTIES
+  OUTPUT_NAME nusselt
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+
+# Installed where Debian's python3 looks: <prefix>/lib/python3.X/dist-packages is on its
+# sys.path for both prefixes /usr/local (the default) and /usr.
+set(NUSSELT_PYTHON_INSTALL_DIR
+  "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Install directory of the nusselt Python module, relative to the prefix")
+install(TARGETS nusselt_py LIBRARY DESTINATION ${NUSSELT_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -1,0 +1,402 @@
+// The `nusselt` Python module (issue 6): numpy-vectorised projected-solid-angle sampling of
+// spherical lights on top of the header-only core. Every function broadcasts its array
+// arguments like numpy, computes with nusselt::ProjectedCap<T> for T = dtype (float32 or
+// float64: the C++ API type, so results equal the C++ library and CLI bit for bit) and
+// releases the GIL while it loops. Bad shapes, NaN and invalid configurations raise
+// ValueError. See docs/python.md.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <nusselt/nusselt.h>
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using namespace nusselt;
+
+namespace {
+
+// ---- argument preparation (with the GIL) ------------------------------------------------
+
+struct Arg {
+  const char* name;
+  int trailing; // 0: scalar per element; k: last axis of length k
+};
+
+struct Prepared {
+  std::vector<py::ssize_t> shape; // broadcast shape, without trailing axes
+  size_t n = 0;
+  std::vector<py::array_t<double>> arrays; // contiguous float64, broadcast
+  std::vector<const double*> data;
+};
+
+std::string shape_str(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+    s += std::to_string(a.shape(i));
+    if (a.ndim() == 1 || i + 1 < a.ndim()) s += i + 1 < a.ndim() ? ", " : ",";
+  }
+  return s + ")";
+}
+
+Prepared prepare(const std::vector<Arg>& args, const std::vector<py::object>& objs) {
+  py::module_ np = py::module_::import("numpy");
+  std::vector<py::array> arrs;
+  py::list cores;
+  for (size_t k = 0; k < args.size(); ++k) {
+    py::array a;
+    try {
+      a = np.attr("asarray")(objs[k], "dtype"_a = "float64");
+    } catch (py::error_already_set&) {
+      throw py::value_error(std::string(args[k].name) + " must be a number or an array of numbers");
+    }
+    const int t = args[k].trailing;
+    if (t > 0 && (a.ndim() < 1 || a.shape(a.ndim() - 1) != t))
+      throw py::value_error(std::string(args[k].name) + " must have shape (..., " +
+                            std::to_string(t) + "), got " + shape_str(a));
+    if (np.attr("isnan")(a).attr("any")().cast<bool>())
+      throw py::value_error(std::string(args[k].name) + " contains NaN");
+    py::tuple core(a.ndim() - (t > 0 ? 1 : 0));
+    for (py::ssize_t i = 0; i < py::ssize_t(core.size()); ++i) core[i] = a.shape(i);
+    cores.append(core);
+    arrs.push_back(a);
+  }
+  py::tuple shape;
+  try {
+    shape = np.attr("broadcast_shapes")(*cores);
+  } catch (py::error_already_set&) {
+    std::string msg = "arguments cannot be broadcast together:";
+    for (size_t k = 0; k < args.size(); ++k)
+      msg += std::string(k ? "," : "") + " " + args[k].name + " " + shape_str(arrs[k]);
+    throw py::value_error(msg);
+  }
+  Prepared p;
+  p.n = 1;
+  for (auto s : shape) {
+    p.shape.push_back(s.cast<py::ssize_t>());
+    p.n *= size_t(p.shape.back());
+  }
+  for (size_t k = 0; k < args.size(); ++k) {
+    py::list full(shape);
+    if (args[k].trailing > 0) full.append(args[k].trailing);
+    py::array b = np.attr("ascontiguousarray")(np.attr("broadcast_to")(arrs[k], py::tuple(full)),
+                                               "dtype"_a = "float64");
+    p.arrays.push_back(b.cast<py::array_t<double>>());
+    p.data.push_back(p.arrays.back().data());
+  }
+  return p;
+}
+
+void check_unit_square(const Prepared& p, size_t k) {
+  const double* u = p.data[k];
+  for (size_t i = 0; i < 2 * p.n; ++i)
+    if (!(u[i] >= 0 && u[i] <= 1)) throw py::value_error("u must lie in [0, 1]^2");
+}
+
+Map parse_map(const std::string& m) {
+  if (m == "radial") return Map::radial;
+  if (m == "parallel") return Map::parallel;
+  if (m == "cone") return Map::cone;
+  throw py::value_error("map must be 'radial', 'parallel' or 'cone', got '" + m + "'");
+}
+
+// True for float32, false for float64; anything else is a ValueError.
+bool is_float32(const py::object& dtype) {
+  py::dtype d;
+  try {
+    d = py::dtype::from_args(dtype);
+  } catch (py::error_already_set&) {
+    throw py::value_error("dtype must be numpy.float32 or numpy.float64");
+  }
+  if (d.is(py::dtype::of<float>()) || d.equal(py::dtype::of<float>())) return true;
+  if (d.equal(py::dtype::of<double>())) return false;
+  throw py::value_error("dtype must be numpy.float32 or numpy.float64, got " +
+                        py::str(d).cast<std::string>());
+}
+
+template <class T>
+py::array_t<T> make_out(const std::vector<py::ssize_t>& shape, int trailing) {
+  std::vector<py::ssize_t> s = shape;
+  if (trailing > 0) s.push_back(trailing);
+  return py::array_t<T>(s);
+}
+
+// ---- the loops (without the GIL) --------------------------------------------------------
+
+// Which set-up an element needs: `key` values; the cap is rebuilt only when they change
+// (scalar lights and shading points are set up once per call).
+struct Failure {
+  size_t index = 0;
+  Status status = Status::ok;
+};
+
+template <class T, class Build, class Body>
+Failure loop(const Prepared& p, size_t key_args, const std::vector<int>& key_width,
+             const Build& build, const Body& body) {
+  Failure f;
+  std::vector<double> key, prev;
+  ProjectedCap<T> cap;
+  bool have = false;
+  for (size_t i = 0; i < p.n; ++i) {
+    key.clear();
+    for (size_t k = 0; k < key_args; ++k)
+      for (int c = 0; c < key_width[k]; ++c) key.push_back(p.data[k][i * key_width[k] + c]);
+    if (!have || std::memcmp(key.data(), prev.data(), key.size() * sizeof(double)) != 0) {
+      cap = build(key.data());
+      prev = key;
+      have = true;
+      if (!cap.valid()) {
+        f.index = i;
+        f.status = cap.status();
+        return f;
+      }
+    }
+    body(cap, i);
+  }
+  return f;
+}
+
+void raise_failure(const Failure& f, const char* what) {
+  if (f.status == Status::ok) return;
+  throw py::value_error(std::string(what) + " at index " + std::to_string(f.index) +
+                        " (flattened): " + status_message(f.status));
+}
+
+// The three kinds of light, as (arguments forming the set-up key, builder).
+enum class Kind { local, sphere, sun };
+
+std::vector<Arg> light_args(Kind k) {
+  switch (k) {
+  case Kind::local: return {{"alpha", 0}, {"beta", 0}};
+  case Kind::sphere:
+    return {{"center", 3}, {"radius", 0}, {"points", 3}, {"normals", 3}};
+  case Kind::sun: return {{"direction", 3}, {"angular_radius", 0}, {"normals", 3}};
+  }
+  return {};
+}
+
+std::vector<int> widths(const std::vector<Arg>& a) {
+  std::vector<int> w;
+  for (const Arg& x : a) w.push_back(x.trailing > 0 ? x.trailing : 1);
+  return w;
+}
+
+template <class T>
+ProjectedCap<T> build_cap(Kind k, const double* v) {
+  switch (k) {
+  case Kind::local: return ProjectedCap<T>::local(T(v[0]), T(v[1]));
+  case Kind::sphere:
+    return ProjectedCap<T>::sphere({T(v[0]), T(v[1]), T(v[2])}, T(v[3]), {T(v[4]), T(v[5]), T(v[6])},
+                                   {T(v[7]), T(v[8]), T(v[9])});
+  case Kind::sun:
+    return ProjectedCap<T>::distant({T(v[0]), T(v[1]), T(v[2])}, T(v[3]),
+                                    {T(v[4]), T(v[5]), T(v[6])});
+  }
+  return ProjectedCap<T>{};
+}
+
+// ---- operations --------------------------------------------------------------------------
+
+template <class T>
+py::tuple sample_impl(Kind kind, const std::vector<py::object>& objs, Map map) {
+  std::vector<Arg> args = light_args(kind);
+  const size_t nk = args.size();
+  args.push_back({"u", 2});
+  const Prepared p = prepare(args, objs);
+  check_unit_square(p, nk);
+  py::array_t<T> dirs = make_out<T>(p.shape, 3), pdf = make_out<T>(p.shape, 0);
+  T* d = dirs.mutable_data();
+  T* q = pdf.mutable_data();
+  const double* u = p.data[nk];
+  const bool world = kind != Kind::local;
+  Failure f;
+  {
+    py::gil_scoped_release nogil;
+    f = loop<T>(
+        p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        [&](const ProjectedCap<T>& cap, size_t i) {
+          const DirectionSample<T> s = cap.sample(map, {T(u[2 * i]), T(u[2 * i + 1])});
+          const Vec3<T> w = world ? s.direction : s.local;
+          d[3 * i] = w.x;
+          d[3 * i + 1] = w.y;
+          d[3 * i + 2] = w.z;
+          q[i] = s.pdf;
+        });
+  }
+  raise_failure(f, "invalid light");
+  return py::make_tuple(dirs, pdf);
+}
+
+template <class T>
+py::array pdf_impl(Kind kind, const std::vector<py::object>& objs, Map map, bool inverse) {
+  std::vector<Arg> args = light_args(kind);
+  const size_t nk = args.size();
+  args.push_back({"directions", 3});
+  const Prepared p = prepare(args, objs);
+  py::array_t<T> out = make_out<T>(p.shape, inverse ? 2 : 0);
+  T* o = out.mutable_data();
+  const double* w = p.data[nk];
+  Failure f;
+  {
+    py::gil_scoped_release nogil;
+    f = loop<T>(
+        p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        [&](const ProjectedCap<T>& cap, size_t i) {
+          const Vec3<T> dir{T(w[3 * i]), T(w[3 * i + 1]), T(w[3 * i + 2])};
+          if (inverse) {
+            const Vec2<T> uv = cap.invert(map, dir);
+            o[2 * i] = uv.x;
+            o[2 * i + 1] = uv.y;
+          } else {
+            o[i] = cap.pdf(map, dir);
+          }
+        });
+  }
+  raise_failure(f, "invalid light");
+  return out;
+}
+
+template <class T>
+py::array psa_impl(Kind kind, const std::vector<py::object>& objs) {
+  const std::vector<Arg> args = light_args(kind);
+  const Prepared p = prepare(args, objs);
+  py::array_t<T> out = make_out<T>(p.shape, 0);
+  T* o = out.mutable_data();
+  Failure f;
+  {
+    py::gil_scoped_release nogil;
+    f = loop<T>(
+        p, args.size(), widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        [&](const ProjectedCap<T>& cap, size_t i) { o[i] = cap.projected_solid_angle(); });
+  }
+  raise_failure(f, "invalid light");
+  return out;
+}
+
+py::tuple sample_any(Kind kind, const std::vector<py::object>& objs, const std::string& map,
+                     const py::object& dtype) {
+  const Map m = parse_map(map);
+  return is_float32(dtype) ? sample_impl<float>(kind, objs, m) : sample_impl<double>(kind, objs, m);
+}
+py::array pdf_any(Kind kind, const std::vector<py::object>& objs, const std::string& map,
+                  const py::object& dtype, bool inverse) {
+  const Map m = parse_map(map);
+  return is_float32(dtype) ? pdf_impl<float>(kind, objs, m, inverse)
+                           : pdf_impl<double>(kind, objs, m, inverse);
+}
+py::array psa_any(Kind kind, const std::vector<py::object>& objs, const py::object& dtype) {
+  return is_float32(dtype) ? psa_impl<float>(kind, objs) : psa_impl<double>(kind, objs);
+}
+
+} // namespace
+
+PYBIND11_MODULE(nusselt, m) {
+  using namespace pybind11::literals;
+  m.doc() = "Exact projected-solid-angle sampling of spherical lights (Urena & Georgiev 2018), "
+            "vectorised over numpy arrays. All array arguments broadcast like numpy; dtype "
+            "(float32 or float64) is the C++ API type, so results equal the C++ library bit "
+            "for bit. Directions of the local functions are in the frame z = normal, x towards "
+            "the cap centre.";
+  m.attr("__version__") = std::to_string(NUSSELT_VERSION_MAJOR) + "." +
+                          std::to_string(NUSSELT_VERSION_MINOR) + "." +
+                          std::to_string(NUSSELT_VERSION_PATCH);
+  m.attr("MAPS") = py::make_tuple("radial", "parallel", "cone");
+  const py::object f32 = py::module_::import("numpy").attr("float32");
+
+  // Local frame: alpha = cap half-angle, beta = elevation of the cap centre.
+  m.def(
+      "projected_solid_angle",
+      [](py::object alpha, py::object beta, py::object dtype) {
+        return psa_any(Kind::local, {alpha, beta}, dtype);
+      },
+      "alpha"_a, "beta"_a, "dtype"_a = f32,
+      "Projected solid angle F (the cosine-weighted solid angle) of the cap (alpha, beta).");
+  m.def(
+      "sample",
+      [](py::object alpha, py::object beta, py::object u, const std::string& map,
+         py::object dtype) { return sample_any(Kind::local, {alpha, beta, u}, map, dtype); },
+      "alpha"_a, "beta"_a, "u"_a, "map"_a = "radial", "dtype"_a = f32,
+      "u (..., 2) in [0,1]^2 -> (directions (..., 3), pdf (...)) in the local frame; pdf is "
+      "with respect to solid angle (cos(theta)/F for the projected maps). A cap entirely "
+      "below the horizon gives the normal with pdf 0.");
+  m.def(
+      "pdf",
+      [](py::object alpha, py::object beta, py::object dirs, const std::string& map,
+         py::object dtype) { return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, false); },
+      "alpha"_a, "beta"_a, "directions"_a, "map"_a = "radial", "dtype"_a = f32,
+      "Solid-angle pdf of unit local directions (..., 3): 0 outside the (visible) cap.");
+  m.def(
+      "invert",
+      [](py::object alpha, py::object beta, py::object dirs, const std::string& map,
+         py::object dtype) { return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, true); },
+      "alpha"_a, "beta"_a, "directions"_a, "map"_a = "radial", "dtype"_a = f32,
+      "Inverse of sample(): unit local directions (..., 3) inside the visible cap -> u (..., 2).");
+
+  // World space, sphere light.
+  m.def(
+      "projected_solid_angle_sphere",
+      [](py::object c, py::object r, py::object p, py::object n, py::object dtype) {
+        return psa_any(Kind::sphere, {c, r, p, n}, dtype);
+      },
+      "center"_a, "radius"_a, "points"_a, "normals"_a, "dtype"_a = f32,
+      "Projected solid angle of a sphere light seen from shading points with normals.");
+  m.def(
+      "sample_sphere",
+      [](py::object c, py::object r, py::object p, py::object n, py::object u,
+         const std::string& map, py::object dtype) {
+        return sample_any(Kind::sphere, {c, r, p, n, u}, map, dtype);
+      },
+      "center"_a, "radius"_a, "points"_a, "normals"_a, "u"_a, "map"_a = "radial",
+      "dtype"_a = f32,
+      "World-space sampling of a sphere light (center (..., 3), radius (...)) from shading "
+      "points (..., 3) with normals (..., 3, need not be unit): (directions, pdf). A point "
+      "inside the sphere samples the cosine-weighted hemisphere.");
+  m.def(
+      "pdf_sphere",
+      [](py::object c, py::object r, py::object p, py::object n, py::object dirs,
+         const std::string& map, py::object dtype) {
+        return pdf_any(Kind::sphere, {c, r, p, n, dirs}, map, dtype, false);
+      },
+      "center"_a, "radius"_a, "points"_a, "normals"_a, "directions"_a, "map"_a = "radial",
+      "dtype"_a = f32, "Solid-angle pdf of unit world directions for a sphere light.");
+  m.def(
+      "invert_sphere",
+      [](py::object c, py::object r, py::object p, py::object n, py::object dirs,
+         const std::string& map, py::object dtype) {
+        return pdf_any(Kind::sphere, {c, r, p, n, dirs}, map, dtype, true);
+      },
+      "center"_a, "radius"_a, "points"_a, "normals"_a, "directions"_a, "map"_a = "radial",
+      "dtype"_a = f32, "Inverse of sample_sphere(): world directions -> u (..., 2).");
+
+  // World space, distant light (sun).
+  m.def(
+      "projected_solid_angle_sun",
+      [](py::object d, py::object a, py::object n, py::object dtype) {
+        return psa_any(Kind::sun, {d, a, n}, dtype);
+      },
+      "direction"_a, "angular_radius"_a, "normals"_a, "dtype"_a = f32,
+      "Projected solid angle of a distant light (direction (..., 3), angular radius in "
+      "(0, pi/2]) for normals (..., 3).");
+  m.def(
+      "sample_sun",
+      [](py::object d, py::object a, py::object n, py::object u, const std::string& map,
+         py::object dtype) { return sample_any(Kind::sun, {d, a, n, u}, map, dtype); },
+      "direction"_a, "angular_radius"_a, "normals"_a, "u"_a, "map"_a = "radial",
+      "dtype"_a = f32, "World-space sampling of a distant light: (directions, pdf).");
+  m.def(
+      "pdf_sun",
+      [](py::object d, py::object a, py::object n, py::object dirs, const std::string& map,
+         py::object dtype) { return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, false); },
+      "direction"_a, "angular_radius"_a, "normals"_a, "directions"_a, "map"_a = "radial",
+      "dtype"_a = f32, "Solid-angle pdf of unit world directions for a distant light.");
+  m.def(
+      "invert_sun",
+      [](py::object d, py::object a, py::object n, py::object dirs, const std::string& map,
+         py::object dtype) { return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, true); },
+      "direction"_a, "angular_radius"_a, "normals"_a, "directions"_a, "map"_a = "radial",
+      "dtype"_a = f32, "Inverse of sample_sun(): world directions -> u (..., 2).");
+}
