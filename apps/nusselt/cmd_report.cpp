@@ -2,6 +2,7 @@
 // parallel and radial light sampling x independent, stratified and Sobol samplers, at
 // equal sample count and at equal time, against a high-sample reference, and writes a
 // self-contained folder (index.html, results.json, images, error maps, crops, plots).
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -51,6 +52,7 @@ int cmd_report(int argc, char** argv) {
   std::string scene, output = "report", spp_list = "1,4,16,64";
   std::vector<std::string> defines, crops;
   double time_budget = 0;
+  double error_clamp = 1.0;
   int ref_spp = 0, width = 0, height = 0, threads = 0, crop_count = 4;
   uint64_t seed = 1;
   bool no_plots = false, keep_data = false, quiet = false;
@@ -65,7 +67,7 @@ int cmd_report(int argc, char** argv) {
   app.add_option("--ref-spp", ref_spp,
                  "reference samples per pixel (default: 16 x the largest spp, at least 1024)");
   app.add_option("--width", width,
-                 "image width (default: the scene's film, longer side at most 320)");
+                 "image width (default: the scene's film, longer side at most 256)");
   app.add_option("--height", height, "image height (default: keeps the scene's aspect ratio)");
   app.add_option("--threads", threads, "render threads (default: all cores)");
   app.add_option("--seed", seed, "base seed of every render");
@@ -74,6 +76,9 @@ int cmd_report(int argc, char** argv) {
                  "NAME:X,Y,W,H crop in fractions of the image (repeatable; replaces the "
                  "automatic crops)");
   app.add_option("--crops", crop_count, "number of automatic crops (0-4, default 4)");
+  app.add_option("--error-clamp", error_clamp,
+                 "measure errors on radiance clamped to [0, C] so that directly visible "
+                 "emitters do not dominate (default 1, the displayed range; 0: no clamping)");
   app.add_flag("--no-plots", no_plots, "skip the matplotlib plots (no Python needed)");
   app.add_flag("--keep-data", keep_data, "keep per-pixel error arrays (.npy) in OUT/data");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
@@ -96,6 +101,8 @@ int cmd_report(int argc, char** argv) {
       throw cli::UsageError("--width/--height must be in [1, 16384]");
     if (threads < 0) throw cli::UsageError("--threads must be >= 0");
     if (crop_count < 0 || crop_count > 4) throw cli::UsageError("--crops must be in [0, 4]");
+    if (!(error_clamp >= 0)) throw cli::UsageError("--error-clamp must be >= 0");
+    o.error_clamp = error_clamp;
     o.reference_spp = ref_spp;
     o.width = width;
     o.height = height;

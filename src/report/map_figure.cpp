@@ -128,7 +128,9 @@ Json map_figure_data(const MapFigureOptions& o) {
   j.set("domain_points", domain);
 
   Json maps = Json::array();
-  for (Map m : o.maps) {
+  const std::vector<Map> which =
+      o.maps.empty() ? std::vector<Map>{Map::parallel, Map::radial} : o.maps;
+  for (Map m : which) {
     Json mj = Json::object();
     mj.set("name", map_name(m));
     Json iso_s = Json::array(), iso_t = Json::array();

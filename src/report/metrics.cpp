@@ -6,7 +6,7 @@
 
 namespace nusselt::report {
 
-ErrorMaps error_maps(const ImageView& img, const ImageView& ref) {
+ErrorMaps error_maps(const ImageView& img, const ImageView& ref, double clamp) {
   if (img.width != ref.width || img.height != ref.height)
     throw std::invalid_argument("image and reference sizes differ");
   ErrorMaps e;
@@ -18,8 +18,9 @@ ErrorMaps error_maps(const ImageView& img, const ImageView& ref) {
   for (size_t i = 0; i < n; ++i) {
     double se = 0, rse = 0;
     for (int c = 0; c < 3; ++c) {
-      const double r = ref.rgb[3 * i + c];
-      const double d = double(img.rgb[3 * i + c]) - r;
+      double r = ref.rgb[3 * i + c], v = img.rgb[3 * i + c];
+      if (clamp > 0) r = std::clamp(r, 0.0, clamp), v = std::clamp(v, 0.0, clamp);
+      const double d = v - r;
       se += d * d;
       rse += d * d / (r * r + kRelEpsilon);
     }

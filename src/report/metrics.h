@@ -28,7 +28,9 @@ struct ErrorMaps {
   std::vector<double> rse; // relative squared error
 };
 
-ErrorMaps error_maps(const ImageView& image, const ImageView& reference);
+// Values are clamped to [0, clamp] per channel first (clamp <= 0: no clamping), so that
+// directly visible emitters and their anti-aliased edges do not swamp the comparison.
+ErrorMaps error_maps(const ImageView& image, const ImageView& reference, double clamp);
 ErrorStats stats(const ErrorMaps& e);
 // Over the pixel rectangle [x, x+w) x [y, y+h).
 ErrorStats stats(const ErrorMaps& e, int x, int y, int w, int h);

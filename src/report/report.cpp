@@ -163,7 +163,8 @@ struct Run {
   std::vector<ErrorStats> crop_stats;
   rd::Image image;
   ErrorMaps errors;
-  std::string tag; // "spp16" | "time"
+  std::string tag;    // "spp16" | "time"
+  double hdr_mse = 0; // unclamped
 };
 
 struct Combo {
@@ -368,7 +369,7 @@ std::string run_report(const ReportOptions& o) {
     progress.finish(ref_half, b.seconds);
     ref_seconds = a.seconds + b.seconds;
     // MSE(a, b) = 2 var(half); the mean of the halves has var(half) / 2.
-    ref_mse = mse(view(a.image), view(b.image)) / 4;
+    ref_mse = stats(error_maps(view(a.image), view(b.image), o.error_clamp)).mse / 4;
     reference = a.image;
     for (size_t i = 0; i < reference.rgb.size(); ++i)
       reference.rgb[i] = 0.5f * (a.image.rgb[i] + b.image.rgb[i]);
@@ -389,7 +390,8 @@ std::string run_report(const ReportOptions& o) {
       run.seconds = r.seconds;
       run.samples = r.samples;
       run.tag = tag;
-      run.errors = error_maps(view(r.image), ref_view);
+      run.errors = error_maps(view(r.image), ref_view, o.error_clamp);
+      run.hdr_mse = mse(view(r.image), ref_view);
       run.stats = stats(run.errors);
       run.image = std::move(r.image);
       c.runs.push_back(std::move(run));
@@ -430,7 +432,8 @@ std::string run_report(const ReportOptions& o) {
       run.seconds = r.seconds;
       run.samples = r.samples;
       run.tag = "time";
-      run.errors = error_maps(view(r.image), ref_view);
+      run.errors = error_maps(view(r.image), ref_view, o.error_clamp);
+      run.hdr_mse = mse(view(r.image), ref_view);
       run.stats = stats(run.errors);
       run.image = std::move(r.image);
     }
@@ -550,10 +553,14 @@ std::string run_report(const ReportOptions& o) {
   }
   {
     Json d = Json::object();
-    d.set("mse", "mean over pixels and RGB channels of (image - reference)^2");
+    d.set("mse", o.error_clamp > 0 ? "mean over pixels and RGB channels of (image - reference)^2, "
+                                     "radiance clamped to [0, " +
+                                         json_number(o.error_clamp) + "]"
+                                   : "mean over pixels and RGB channels of (image - reference)^2");
+    d.set("hdr_mse", "the same without clamping (results.json only)");
     d.set("rmse", "sqrt(MSE)");
-    d.set("relmse",
-          "mean over pixels and channels of (image - reference)^2 / (reference^2 + 0.01)");
+    d.set("relmse", "mean over pixels and channels of (image - reference)^2 / (reference^2 + "
+                    "0.01), same clamping");
     d.set("efficiency", "1 / (MSE x render seconds)");
     d.set("rmse_vs_cone", "RMSE / RMSE of cone sampling with the same sampler (< 1: better)");
     d.set("efficiency_vs_cone",
@@ -561,6 +568,7 @@ std::string run_report(const ReportOptions& o) {
     d.set("rate", "least-squares slope of log10 MSE against log10 spp (or seconds)");
     res.set("definitions", d);
   }
+  res.set("error_clamp", o.error_clamp);
   res.set("error_map_log10_range", Json::array_of(std::vector<double>{vmin, vmax}));
   Json cj = Json::array();
   for (const CropChoice& cc : crops) {
@@ -580,6 +588,7 @@ std::string run_report(const ReportOptions& o) {
   };
   auto run_json = [&](const Combo& c, const Run& r, const Run& cone) {
     Json j = stats_json(r.stats);
+    j.set("hdr_mse", r.hdr_mse);
     j.set("spp", r.spp);
     j.set("seconds", r.seconds);
     j.set("samples", r.samples);

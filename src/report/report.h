@@ -30,12 +30,13 @@ struct ReportOptions {
   bool plots = true;      // matplotlib plots (convergence, error maps, map figures)
   bool keep_data = false; // keep the per-pixel error arrays (.npy) in data/
   bool progress = true;
+  double error_clamp = 1.0; // errors on radiance clamped to [0, error_clamp]; <= 0: none
   int crop_count = 4;
   std::vector<CropRequest> crops; // replaces the automatic choice when given
   std::string command_line;       // recorded in results.json
 };
 
-constexpr int kDefaultSize = 320;
+constexpr int kDefaultSize = 256;
 
 // Runs the whole report; throws std::runtime_error (or render::SceneError) on failure.
 // Returns the path of index.html.
