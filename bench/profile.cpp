@@ -9,7 +9,8 @@
 //       Newton iterations of the inversions over a dense sweep: every class's 4096 table
 //       configurations (local set-up and world set-up) times a G x G grid of (s, t) (default
 //       33, endpoints included) plus t within a few ulp of 0, 1/2 and 1; prints max, mean
-//       and the histogram per map, class and type.
+//       and the histogram per map, class and type. Rows "t-end" collect t = 0, 1/2, 1
+//       exactly (u = 0 or 1: the root of the inversion sits on its bracket's end).
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
@@ -110,7 +111,7 @@ void sweep(int g) {
     const Map m = strategy_map(s);
     for (Class c : kClasses) {
       if (c == Class::mix) continue;
-      Stats local, world;
+      Stats local, world, ends; // ends: t in {0, 1/2, 1} exactly (u = 0 or 1)
       const std::vector<Angles> angles = angle_table(c);
       const std::vector<Light<T>> lights = light_table<T>(c);
       for (size_t k = 0; k < angles.size(); ++k) {
@@ -118,16 +119,21 @@ void sweep(int g) {
         const ProjectedCap<T> wc = cap_setup(lights[k], sc);
         for (const Vec2<T>& u : us) {
           int it = 0;
+          const bool end = u.y == T(0) || u.y == T(0.5) || u.y == T(1);
           lc.sample(m, u, &it);
-          local.add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
+          (end ? ends : local).add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
           wc.sample(m, u, &it);
-          world.add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
+          (end ? ends : world).add(it, angles[k].alpha, angles[k].beta, u.x, u.y);
         }
       }
-      for (int w = 0; w < 2; ++w) {
-        const Stats& st = w ? world : local;
+      for (int w = 0; w < 3; ++w) {
+        const Stats& st = w == 2 ? ends : w ? world : local;
         std::printf("%-8s %-12s %-6s %-5s max %3d mean %.3f  hist", strategy_name(s), class_name(c),
-                    type, w ? "world" : "local", st.max, double(st.total) / double(st.count));
+                    type,
+                    w == 2 ? "t-end"
+                    : w    ? "world"
+                           : "local",
+                    st.max, double(st.total) / double(st.count));
         for (long h : st.hist) std::printf(" %.4f", double(h) / double(st.count));
         std::printf("  (max at alpha %.6g beta %.6g s %.9g t %.9g)\n", st.max_alpha, st.max_beta,
                     st.max_s, st.max_t);
