@@ -125,7 +125,7 @@ Real projected_solid_angle(Real alpha, Real beta) {
 }
 
 void cap_polar(Real beta, Real x, Real y, Real z, Real* g, Real* p) {
-  if (x > 0) x = std::sqrt((1 - y * y) - z * z);
+  if (x > 0.9) x = std::sqrt((1 - y * y) - z * z); // only where it adds precision
   const Real sb = std::sin(beta), cb = std::cos(beta);
   // w - c, c = (cb, 0, sb): |w - c| = 2 sin(g/2)
   const Real dx = x - cb, dz = z - sb;

@@ -22,7 +22,7 @@ Real cell_projected_mass(Real alpha, Real beta, Real g0, Real g1, Real p0, Real 
 Real integrate(const std::function<Real(Real)>& f, Real a, Real b, int panels);
 
 // Polar angles (g, p) about the cap centre of a local unit direction (x, y, z); x is
-// rebuilt from (y, z) when x > 0 so that float directions near x = 1 keep their precision.
+// rebuilt from (y, z) when x > 0.9 so that float directions near x = 1 keep their precision.
 void cap_polar(Real beta, Real x, Real y, Real z, Real* g, Real* p);
 
 } // namespace reference

@@ -59,7 +59,7 @@ using reference::Real;
 template <class T>
 Real cap_excess(double beta, double alpha, nusselt::Vec3<T> w) {
   Real x = w.x, y = w.y, z = w.z;
-  if (x > 0.5) x = std::sqrt((1 - y * y) - z * z);
+  if (x > 0.9) x = std::sqrt((1 - y * y) - z * z);
   const Real dx = x - std::cos(Real(beta)), dz = z - std::sin(Real(beta));
   return std::sqrt(dx * dx + y * y + dz * dz) - 2 * std::sin(Real(alpha) / 2);
 }

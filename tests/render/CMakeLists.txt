@@ -1,0 +1,44 @@
+# Renderer tests: unit tests (GoogleTest) and black-box tests of `nusselt render`.
+if(NOT TARGET nusselt_render)
+  return()
+endif()
+
+add_executable(nusselt_render_tests test_render.cpp test_parser.cpp)
+target_link_libraries(nusselt_render_tests PRIVATE nusselt_render nusselt::core nusselt::common
+  GTest::gtest_main nusselt_warnings)
+target_compile_definitions(nusselt_render_tests PRIVATE
+  NUSSELT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+gtest_discover_tests(nusselt_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+if(TARGET nusselt)
+  set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  file(MAKE_DIRECTORY ${_out})
+  # name, expected exit code, stderr regex, arguments...
+  function(render_cli_test name rc regex)
+    add_test(NAME render_cli.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:nusselt> -DRC=${rc} "-DREGEX=${regex}"
+              "-DARGS=${ARGN}" -DOUT=${_out} -P ${_cli})
+    set_tests_properties(render_cli.${name} PROPERTIES LABELS render)
+  endfunction()
+  render_cli_test(help 0 "" render --help)
+  render_cli_test(default_scene 0 "samples/s" render -o ${_out}/default.png --spp 1 --width 64 --height 48)
+  render_cli_test(plates 0 "samples/s" render ${PROJECT_SOURCE_DIR}/scenes/plates.xml
+    -o ${_out}/plates.exr --spp 4 -D width=128 -D height=80)
+  render_cli_test(plates_path 0 "samples/s" render ${_data}/path_box.xml -o ${_out}/path.pfm --spp 2)
+  render_cli_test(missing_file 2 "nope\\.xml: cannot open scene file" render ${_out}/nope.xml)
+  render_cli_test(unknown_plugin 2 "unknown_plugin\\.xml:6: unknown BSDF plugin \"velvet\"" render
+    ${_data}/unknown_plugin.xml -o ${_out}/keep.exr)
+  render_cli_test(malformed 2 "malformed\\.xml:[0-9]+: malformed XML" render ${_data}/malformed.xml
+    -o ${_out}/keep.exr)
+  render_cli_test(missing_obj 2 "missing_obj\\.xml:5: cannot open OBJ file" render
+    ${_data}/missing_obj.xml -o ${_out}/keep.exr)
+  render_cli_test(nan_param 2 "nan_param\\.xml:6: value 'nan' is NaN or infinite" render
+    ${_data}/nan_param.xml -D radius=nan -o ${_out}/keep.exr)
+  render_cli_test(undefined_var 2 "undefined_var\\.xml:5: undefined parameter '\\$r'" render
+    ${_data}/undefined_var.xml -o ${_out}/keep.exr)
+  render_cli_test(bad_define 2 "-D expects name=value" render -D foo -o ${_out}/keep.exr)
+  render_cli_test(bad_strategy 2 "light-sampling" render --light-sampling uniform)
+  render_cli_test(bad_extension 2 "use a \\.exr, \\.pfm or \\.png" render -o ${_out}/x.jpg)
+endif()

@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<scene version="3.0.0">
+  <shape type="sphere">
+    <float name="radius" value="1"/>
+  </shap>
+</scene>

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<scene version="3.0.0">
+  <default name="radius" value="1"/>
+  <shape type="sphere">
+    <point name="center" x="0" y="0" z="0"/>
+    <float name="radius" value="$radius"/>
+  </shape>
+</scene>
