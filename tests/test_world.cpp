@@ -1,1 +1,133 @@
-#include <gtest/gtest.h>
+// World-space set-up: spheres and distant lights seen from arbitrary points and normals give
+// the local (alpha, beta) of the geometry, an orthonormal frame, and directions that hit the
+// light; bad input is refused with a Status naming the problem.
+#include <cmath>
+
+#include "common/rng.h"
+#include "test_support.h"
+
+namespace {
+
+using namespace nusselt;
+using namespace testing_support;
+using V = Vec3<double>;
+
+V random_unit(nusselt::Pcg32& rng) {
+  const double z = 2 * rng.next_double() - 1, phi = 2 * kPi * rng.next_double();
+  const double r = std::sqrt(1 - z * z);
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
+
+// Distance along w from p to the sphere, or -1 if it misses.
+double hit_sphere(V p, V w, V c, double r) {
+  const V o = p - c;
+  const double b = dot(o, w), cc = dot(o, o) - r * r;
+  const double disc = b * b - cc;
+  if (disc < 0) return -1;
+  const double q = -b - std::sqrt(disc);
+  return q > 0 ? q : -b + std::sqrt(disc);
+}
+
+TEST(World, SphereFrameAndAnglesMatchTheGeometry) {
+  nusselt::Pcg32 rng(42);
+  for (int i = 0; i < 2000; ++i) {
+    const V n = random_unit(rng), p{rng.next_double(), rng.next_double(), rng.next_double()};
+    const double d = 0.5 + 10 * rng.next_double(), r = d * (0.01 + 0.98 * rng.next_double());
+    const V c = p + d * random_unit(rng);
+    const auto cap = ProjectedCap<double>::sphere(c, r, p, n);
+    ASSERT_TRUE(cap.valid());
+    const Frame& f = cap.frame();
+    EXPECT_NEAR(dot(f.x, f.y), 0, 1e-14);
+    EXPECT_NEAR(dot(f.x, f.z), 0, 1e-14);
+    EXPECT_NEAR(length(cross(f.x, f.y) - f.z), 0, 1e-14);
+    const V dir = (1 / length(c - p)) * (c - p);
+    EXPECT_NEAR(cap.geometry().sin_alpha, r / length(c - p), 1e-14);
+    EXPECT_NEAR(cap.geometry().sin_beta, dot(n, dir), 1e-14);
+    EXPECT_GE(dot(dir, f.x), -1e-15); // x points towards the cap centre's projection
+  }
+}
+
+TYPED_TEST_SUITE_P(WorldTyped);
+template <class T>
+class WorldTyped : public ::testing::Test {};
+
+TYPED_TEST_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon) {
+  using T = TypeParam;
+  nusselt::Pcg32 rng(7);
+  int tested = 0;
+  for (int i = 0; i < 400; ++i) {
+    const V n = random_unit(rng), p{0, 0, 0};
+    const double d = 1 + 5 * rng.next_double(), r = d * (0.02 + 0.9 * rng.next_double());
+    const V c = d * random_unit(rng);
+    const auto cap = ProjectedCap<T>::sphere(vec_cast<T>(c), T(r), vec_cast<T>(p), vec_cast<T>(n));
+    if (cap.empty()) continue;
+    for (Map m : kAllMaps)
+      for (int k = 0; k < 16; ++k) {
+        const auto ds = cap.sample(m, {T(rng.next_double()), T(rng.next_double())});
+        const V w = vec_cast<double>(ds.direction);
+        ASSERT_NEAR(length(w), 1.0, 8 * eps<T>());
+        // the ray hits the sphere (within float slack at the silhouette)
+        const V cw = c - dot(c, w) * w; // closest approach
+        EXPECT_LE(length(cw), r * (1 + 64 * eps<T>()) + 1e-12) << map_name(m);
+        if (m != Map::cone) EXPECT_GE(dot(w, vec_cast<double>(vec_cast<T>(n))), -8 * eps<T>());
+        ++tested;
+      }
+  }
+  EXPECT_GT(tested, 10000);
+}
+
+TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
+  using T = TypeParam;
+  const double alpha = 0.00465;
+  for (double beta : {-0.003, 0.0, 0.002, 0.3, 1.2}) {
+    // n = z, light in the x-z plane at elevation beta
+    const auto w = ProjectedCap<T>::distant({T(std::cos(beta)), 0, T(std::sin(beta))}, T(alpha), {0, 0, 1});
+    const auto l = ProjectedCap<T>::local(T(alpha), T(beta));
+    ASSERT_EQ(w.configuration(), l.configuration());
+    EXPECT_NEAR(double(w.projected_solid_angle()), double(l.projected_solid_angle()),
+                1e-5 * double(l.projected_solid_angle()));
+  }
+}
+
+REGISTER_TYPED_TEST_SUITE_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon, DistantLightMatchesLocal);
+using Types = ::testing::Types<float, double>;
+INSTANTIATE_TYPED_TEST_SUITE_P(FloatDouble, WorldTyped, Types);
+
+TEST(World, RejectsBadInputWithAStatus) {
+  const double nan = std::nan("");
+  EXPECT_EQ(ProjectedCap<double>::sphere({nan, 0, 0}, 1, {0, 0, 0}, {0, 0, 1}).status(), Status::not_finite);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 0, {0, 0, 0}, {0, 0, 1}).status(), Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, -1, {0, 0, 0}, {0, 0, 1}).status(), Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, 0, 0}).status(), Status::degenerate_normal);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, nan, 1}).status(), Status::not_finite);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 0}, 0.1f, {0, 0, 1}).status(), Status::degenerate_direction);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 0.0f, {0, 0, 1}).status(), Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 2.0f, {0, 0, 1}).status(), Status::alpha_out_of_range);
+  EXPECT_EQ(ProjectedCap<double>::distant({0, 0, 1}, INFINITY, {0, 0, 1}).status(), Status::not_finite);
+  // every refused set-up samples nothing and never returns NaN
+  const auto bad = ProjectedCap<double>::sphere({0, 0, 5}, -1, {0, 0, 0}, {0, 0, 1});
+  EXPECT_TRUE(bad.empty());
+  const auto s = bad.sample(Map::radial, {0.5, 0.5});
+  EXPECT_EQ(s.pdf, 0.0);
+  EXPECT_TRUE(is_finite(s.direction));
+}
+
+TEST(World, LightCentredOnTheNormalHasAValidFrame) {
+  const auto cap = ProjectedCap<double>::sphere({0, 0, 3}, 1, {0, 0, 0}, {0, 0, 1});
+  ASSERT_EQ(cap.configuration(), Configuration::ellipse);
+  EXPECT_NEAR(length(cap.frame().x), 1, 1e-15);
+  EXPECT_NEAR(dot(cap.frame().x, cap.frame().z), 0, 1e-15);
+}
+
+TEST(World, PointOnTheSurfaceIsInside) {
+  const auto cap = ProjectedCap<double>::sphere({0, 0, 1}, 1, {0, 0, 0}, {0, 0, 1});
+  EXPECT_EQ(cap.configuration(), Configuration::inside);
+}
+
+TEST(World, UnnormalisedNormalIsNormalised) {
+  const auto a = ProjectedCap<double>::sphere({0, 1, 3}, 1, {0, 0, 0}, {0, 0, 7});
+  const auto b = ProjectedCap<double>::sphere({0, 1, 3}, 1, {0, 0, 0}, {0, 0, 1});
+  EXPECT_DOUBLE_EQ(a.projected_solid_angle(), b.projected_solid_angle());
+}
+
+} // namespace
