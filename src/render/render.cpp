@@ -155,9 +155,12 @@ public:
       if (!(ds.pdf > 0)) return false;
       ls.w = normalize(from_core(ds.direction));
       ls.pdf = ds.pdf;
-      ls.dist = sphere_distance(shape.center, shape.radius, sh.p, ls.w);
-      const V3 q = sh.p + ls.dist * ls.w;
-      const bool front = (dot(ls.w, q - shape.center) < 0) != shape.flip_normals;
+      // Distance from the shadow ray's (offset) origin: near the rim, the offset changes it.
+      const V3 o = sh.origin();
+      ls.dist = sphere_distance(shape.center, shape.radius, o, ls.w);
+      // From outside, the first hit is on the outward-facing side; from inside, never.
+      const bool outside = length(sh.p - shape.center) > shape.radius;
+      const bool front = outside != shape.flip_normals;
       if (!front) return false;
       ls.Le = e.radiance;
       break;
