@@ -21,7 +21,8 @@ struct SampleArgs {
   std::optional<double> alpha, beta;
   std::string sphere, point, normal, sun;
   std::string map, type = "double", pattern = "independent", output;
-  uint64_t count = 16, seed = 0;
+  long long count = 16;
+  uint64_t seed = 0;
   bool inverse = false;
 };
 
@@ -84,7 +85,7 @@ int run(const SampleArgs& a) {
     std::fprintf(stderr, "nusselt sample: the light is entirely below the horizon "
                          "(configuration invisible): writing 0 samples\n");
   } else {
-    for (const Vec2<double>& p : make_pattern(pattern, a.count, a.seed)) {
+    for (const Vec2<double>& p : make_pattern(pattern, uint64_t(a.count), a.seed)) {
       const Vec2<T> u{T(p.x), T(p.y)};
       const DirectionSample<T> ds = cap.sample(map, u);
       const Vec3<T> w = world ? ds.direction : ds.local;
@@ -127,7 +128,8 @@ int cmd_sample(int argc, char** argv) {
   app.add_option("--map", a.map, "parallel | radial | cone")->required();
   app.add_option("--type", a.type, "float | double (default double)")
       ->check(CLI::IsMember({"float", "double"}));
-  app.add_option("--count", a.count, "number of samples (default 16)");
+  app.add_option("--count", a.count, "number of samples (default 16)")
+      ->check(CLI::Range(0LL, 2000000000LL));
   app.add_option("--seed", a.seed, "seed of the pattern (default 0)");
   app.add_option("--pattern", a.pattern, "independent | stratified | sobol (default independent)");
   app.add_flag("--inverse", a.inverse, "also write the inverse map of each direction: s_inv,t_inv");
