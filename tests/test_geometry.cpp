@@ -48,6 +48,8 @@ TYPED_TEST(Geometry, ProjectedSolidAngleMatchesSphereIntegral) {
   double worst = 0;
   AB worst_at{0, 0};
   int checked = 0;
+  double worst_by_config[6] = {0, 0, 0, 0, 0, 0};
+  int count_by_config[6] = {0, 0, 0, 0, 0, 0};
   for (const AB& ab : grid) {
     const T a = T(ab.alpha), b = T(ab.beta);
     if (!(double(b) > -double(a))) continue; // float rounding moved it out of range
@@ -61,10 +63,17 @@ TYPED_TEST(Geometry, ProjectedSolidAngleMatchesSphereIntegral) {
     if (err <= abs_floor) continue;
     const double rel = err / double(ref);
     ++checked;
+    const int k = int(cap.configuration());
+    worst_by_config[k] = std::fmax(worst_by_config[k], rel);
+    ++count_by_config[k];
     if (rel > worst) worst = rel, worst_at = {double(a), double(b)};
   }
   std::printf("[ %s ] %d caps, worst relative error of F %.3g at alpha=%.9g beta=%.9g\n",
               type_name<T>(), checked, worst, worst_at.alpha, worst_at.beta);
+  for (int k = 0; k < 6; ++k)
+    if (count_by_config[k])
+      std::printf("[ %s ]   %-13s %4d caps, worst %.3g\n", type_name<T>(),
+                  configuration_name(Configuration(k)), count_by_config[k], worst_by_config[k]);
   EXPECT_LT(worst, bound);
 }
 
