@@ -8,6 +8,7 @@ and can be run by hand on the data files a report leaves in its data/ folder:
   /usr/bin/python3 tools/nusselt_plots.py map        report/data/map_ellipse.json out.svg
   /usr/bin/python3 tools/nusselt_plots.py convergence report/data/convergence.json report/
   /usr/bin/python3 tools/nusselt_plots.py errormaps  report/data/errormaps.json report/
+  /usr/bin/python3 tools/nusselt_plots.py batch      report/data/plot_jobs.json  (in report/)
 
 Exit status: 0 ok, 2 bad arguments or input, 3 matplotlib / numpy missing.
 """
@@ -230,7 +231,19 @@ def cmd_errormaps(args):
     save(fig, os.path.join(base, leg["file"]), dpi=120)
 
 
-COMMANDS = {"map": cmd_map, "convergence": cmd_convergence, "errormaps": cmd_errormaps}
+def cmd_batch(args):
+    """JOBS.json: a list of argument lists, each run as one command (one Python start-up
+    for the whole report)."""
+    if len(args) != 1:
+        fail("usage: batch JOBS.json")
+    for job in load(args[0]):
+        if not job or job[0] not in COMMANDS or job[0] == "batch":
+            fail("bad job %r" % (job,))
+        COMMANDS[job[0]](job[1:])
+
+
+COMMANDS = {"map": cmd_map, "convergence": cmd_convergence, "errormaps": cmd_errormaps,
+            "batch": cmd_batch}
 
 
 def main(argv):

@@ -15,8 +15,8 @@ namespace nusselt::report {
 
 struct MapFigureOptions {
   double alpha = 0, beta = 0;
-  std::vector<Map> maps; // empty: parallel and radial; cone is allowed too
-  int grid = 16;                                     // strata per side
+  std::vector<Map> maps;  // empty: parallel and radial; cone is allowed too
+  int grid = 16;          // strata per side
   int iso_lines = 8;      // iso-s and iso-t curves per map (interior lines, evenly spaced)
   int curve_points = 241; // points per curve
   uint64_t seed = 1;      // jitter

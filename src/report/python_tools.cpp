@@ -29,7 +29,7 @@ bool is_executable(const std::string& path) {
 // Runs interpreter with args, feeding `input` on stdin; returns the exit status
 // (128 + signal when killed, -1 when it could not start).
 int spawn_with_stdin(const std::string& interpreter, const std::vector<std::string>& args,
-                     const std::string& input) {
+                     const std::string& input, const std::string& cwd = "") {
   int fds[2];
   if (::pipe(fds) != 0) return -1;
   posix_spawn_file_actions_t actions;
@@ -37,6 +37,11 @@ int spawn_with_stdin(const std::string& interpreter, const std::vector<std::stri
   posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 29))
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+#else
+  if (!cwd.empty()) return -1;
+#endif
   std::vector<std::string> all{interpreter};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -107,18 +112,23 @@ void check_plotting() {
   if (rc != 0) throw PlotError("'" + py + "' cannot import matplotlib and numpy: " + kInstallHint);
 }
 
-void run_plot_script(const std::vector<std::string>& args) {
+void run_plot_script(const std::vector<std::string>& args, const std::string& cwd) {
   const std::string py = python_interpreter();
   std::vector<std::string> full;
   std::string input;
   if (const char* dir = std::getenv("NUSSELT_TOOLS_DIR"); dir && *dir) {
-    full.push_back(std::string(dir) + "/nusselt_plots.py");
+    std::string d = dir;
+    if (d[0] != '/') {
+      char buf[4096];
+      if (::getcwd(buf, sizeof buf)) d = std::string(buf) + "/" + d;
+    }
+    full.push_back(d + "/nusselt_plots.py");
   } else {
     full.push_back("-");
     input = plot_script_source();
   }
   full.insert(full.end(), args.begin(), args.end());
-  const int rc = spawn_with_stdin(py, full, input);
+  const int rc = spawn_with_stdin(py, full, input, cwd);
   if (rc == 0) return;
   const std::string what = args.empty() ? std::string("plot") : args[0];
   if (rc == -1) throw PlotError("cannot run '" + py + "': " + kInstallHint);

@@ -23,7 +23,8 @@ void check_plotting();
 // Runs `python - <args...>` with the embedded script on stdin (or the file
 // $NUSSELT_TOOLS_DIR/nusselt_plots.py when that variable is set, for development).
 // Throws PlotError when it fails.
-void run_plot_script(const std::vector<std::string>& args);
+// cwd: the working folder of the script (empty: the current one).
+void run_plot_script(const std::vector<std::string>& args, const std::string& cwd = "");
 
 // The embedded script's text (written into the report folder for re-plotting).
 const std::string& plot_script_source();

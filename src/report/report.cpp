@@ -359,14 +359,34 @@ std::string run_report(const ReportOptions& o) {
   rd::Image reference;
   double ref_seconds = 0, ref_mse = 0;
   {
-    progress.begin("reference (1/2)");
-    rd::RenderResult a =
-        render_one(rd::LightSampling::radial, rd::SamplerKind::sobol, ref_half, "reference-a");
-    progress.finish(ref_half, a.seconds);
-    progress.begin("reference (2/2)");
-    rd::RenderResult b =
-        render_one(rd::LightSampling::radial, rd::SamplerKind::sobol, ref_half, "reference-b");
-    progress.finish(ref_half, b.seconds);
+    // Each half in chunks (independent seeds, weighted by spp) so that progress shows.
+    const int chunks = ref_half >= 64 ? 4 : 1;
+    auto half = [&](const char* name) {
+      rd::RenderResult acc;
+      int done = 0;
+      for (int k = 0; k < chunks; ++k) {
+        const int spp = k + 1 < chunks ? ref_half / chunks : ref_half - done;
+        progress.begin(std::string("reference ") + name + " " + std::to_string(k + 1) + "/" +
+                       std::to_string(chunks) + " (" + std::to_string(spp) + " spp)");
+        rd::RenderResult r = render_one(rd::LightSampling::radial, rd::SamplerKind::sobol, spp,
+                                        std::string("reference-") + name + std::to_string(k));
+        progress.finish(spp, r.seconds);
+        if (k == 0) {
+          acc.image = r.image;
+          for (float& v : acc.image.rgb) v *= float(spp);
+        } else {
+          for (size_t i = 0; i < acc.image.rgb.size(); ++i)
+            acc.image.rgb[i] += float(spp) * r.image.rgb[i];
+        }
+        acc.seconds += r.seconds;
+        acc.samples += r.samples;
+        done += spp;
+      }
+      for (float& v : acc.image.rgb) v /= float(done);
+      return acc;
+    };
+    rd::RenderResult a = half("A");
+    rd::RenderResult b = half("B");
     ref_seconds = a.seconds + b.seconds;
     // MSE(a, b) = 2 var(half); the mean of the halves has var(half) / 2.
     ref_mse = stats(error_maps(view(a.image), view(b.image), o.error_clamp)).mse / 4;
@@ -774,11 +794,17 @@ std::string run_report(const ReportOptions& o) {
   if (o.plots) {
     progress.begin("plots (matplotlib)");
     const auto tp = Clock::now();
-    run_plot_script({"errormaps", join_path(out, "data/errormaps.json"), out});
-    run_plot_script({"convergence", join_path(out, "data/convergence.json"), out});
+    // One Python start-up for all plots; the job list (paths relative to the report
+    // folder) is kept in data/ for re-plotting.
+    Json jobs = Json::array();
+    auto job = [&](std::vector<std::string> args) { jobs.push(Json::array_of(args)); };
+    job({"errormaps", "data/errormaps.json", "."});
+    job({"convergence", "data/convergence.json", "."});
     for (const MapConfig& mc : kReportMapConfigs)
-      run_plot_script({"map", join_path(out, std::string("data/map_") + mc.name + ".json"),
-                       join_path(out, std::string("plots/map_") + mc.name + ".png")});
+      job({"map", std::string("data/map_") + mc.name + ".json",
+           std::string("plots/map_") + mc.name + ".png"});
+    write_file_atomic(join_path(out, "data/plot_jobs.json"), jobs.dump(1));
+    run_plot_script({"batch", "data/plot_jobs.json"}, out);
     progress.finish(0, std::chrono::duration<double>(Clock::now() - tp).count());
   }
   res.set("plots", o.plots);
