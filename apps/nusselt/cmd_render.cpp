@@ -39,7 +39,12 @@ int cmd_render(int argc, char** argv) {
       ->check(CLI::Range(0, 4096));
   app.add_option("--width", width, "film width override")->check(CLI::Range(1, 65536));
   app.add_option("--height", height, "film height override")->check(CLI::Range(1, 65536));
-  app.add_option("-D,--define", defines, "name=value: set a scene <default> parameter ($name)");
+  app.add_option("-D,--define", defines,
+                 "name=value: set a scene <default> parameter ($name); repeatable")
+      ->allow_extra_args(false);
+  std::string reference;
+  app.add_option("--reference", reference,
+                 "after rendering, print the RMSE against this image (.exr or .pfm) on stdout");
   app.add_flag("-q,--quiet", quiet, "no progress bar and no final summary line");
   app.add_flag("--print-default-scene", print_scene, "print the built-in scene's XML and exit");
   return nusselt::cli::run(app, argc, argv, [&] {
@@ -82,6 +87,14 @@ int cmd_render(int argc, char** argv) {
       nr::parse_sampler(sampler, &k);
       opt.sampler = k;
     }
+    nr::Image ref;
+    if (!reference.empty()) {
+      try {
+        ref = nr::read_image(reference); // before rendering: fail early
+      } catch (const std::exception& e) {
+        throw nusselt::cli::UsageError(e.what());
+      }
+    }
     const nr::RenderResult r = nr::render(*scene, opt);
     nr::write_image(out, r.image);
     if (!quiet)
@@ -90,6 +103,18 @@ int cmd_render(int argc, char** argv) {
                    nr::light_sampling_name(opt.light_sampling), r.seconds,
                    (unsigned long long)r.samples,
                    r.seconds > 0 ? double(r.samples) / r.seconds : 0.0);
+    if (!reference.empty()) {
+      if (ref.width != r.image.width || ref.height != r.image.height)
+        throw nusselt::cli::UsageError(
+            "reference '" + reference + "' is " + std::to_string(ref.width) + "x" +
+            std::to_string(ref.height) + ", the render is " + std::to_string(r.image.width) + "x" +
+            std::to_string(r.image.height));
+      std::printf(
+          "{\"light_sampling\": \"%s\", \"spp\": %llu, \"seconds\": %.6g, \"rmse\": %.9g}\n",
+          nr::light_sampling_name(opt.light_sampling),
+          (unsigned long long)(r.samples / (uint64_t(r.image.width) * r.image.height)), r.seconds,
+          nr::rmse(r.image, ref));
+    }
     return 0;
   });
 }

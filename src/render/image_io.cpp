@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -171,6 +172,19 @@ void write_image(const std::string& path, const Image& image) {
   } catch (const std::exception& e) {
     throw std::runtime_error(e.what());
   }
+}
+
+double rmse(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size())
+    throw std::invalid_argument("rmse: image sizes differ (" + std::to_string(a.width) + "x" +
+                                std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                                std::to_string(b.height) + ")");
+  double s = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) {
+    const double d = double(a.rgb[i]) - double(b.rgb[i]);
+    s += d * d;
+  }
+  return a.rgb.empty() ? 0 : std::sqrt(s / double(a.rgb.size()));
 }
 
 Image read_image(const std::string& path) {

@@ -126,6 +126,7 @@ struct Shading {
   V3 wi_local;
   const Bsdf* bsdf;
   double eps;
+  int shape; // the shape shaded
   V3 origin() const { return p + eps * ns; }
 };
 
@@ -147,6 +148,7 @@ public:
     LightSample ls;
     switch (e.kind) {
     case Emitter::Kind::sphere_area: {
+      if (e.shape == sh.shape) return false; // a convex light does not light itself
       const Shape& shape = s_.shapes[size_t(e.shape)];
       const auto cap = ProjectedCap<double>::sphere(to_core(shape.center), shape.radius,
                                                     to_core(sh.p), to_core(sh.ns));
@@ -309,7 +311,7 @@ public:
     const double c = -dot(d, h.n);
     if (c == 0 || (!b.twosided && c < 0)) return false;
     const V3 ns = c > 0 ? h.n : -h.n;
-    *out = Shading{h.p, ns, Basis(ns), V3(0), &b, 1e-5 * s_.scene_scale};
+    *out = Shading{h.p, ns, Basis(ns), V3(0), &b, 1e-5 * s_.scene_scale, h.shape};
     out->wi_local = out->frame.to_local(-d);
     out->wi_local.z = std::max(out->wi_local.z, 1e-12);
     return true;
@@ -320,7 +322,7 @@ public:
     if (!intersect(s_, o, d, &h))
       return s_.hide_emitters ? Rgb(0) : escaped(d, nullptr, 0, 0, 0, true);
     Rgb L = s_.hide_emitters ? Rgb(0) : emitted(h, d);
-    Shading sh(Shading{h.p, h.n, Basis(h.n), V3(0), nullptr, 0});
+    Shading sh(Shading{h.p, h.n, Basis(h.n), V3(0), nullptr, 0, -1});
     if (!make_shading(h, d, &sh)) return L;
     const int ne = s_.emitter_samples, nb = s_.bsdf_samples;
     L += sample_emitters(sh, smp, ne, nb);
@@ -351,7 +353,7 @@ public:
   Rgb path(V3 o, V3 d, Sampler& smp) const {
     Rgb L(0), beta(1);
     const int max_depth = s_.max_depth;
-    Shading prev(Shading{V3(0), V3(0, 0, 1), Basis(V3(0, 0, 1)), V3(0), nullptr, 0});
+    Shading prev(Shading{V3(0), V3(0, 0, 1), Basis(V3(0, 0, 1)), V3(0), nullptr, 0, -1});
     double prev_pdf = 0;
     bool prev_delta = true;
     for (int depth = 1;; ++depth) {

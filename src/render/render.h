@@ -67,6 +67,10 @@ const char* sampler_name(SamplerKind);
 bool parse_sampler(const std::string&, SamplerKind*);
 
 // ---- extras ---------------------------------------------------------------------------
+// Root-mean-square difference over all pixels and channels (sizes must match, else throws
+// std::invalid_argument).
+double rmse(const Image& a, const Image& b);
+
 // Scene facts, for tools and tests.
 struct SceneInfo {
   int width = 0, height = 0, spp = 0;

@@ -30,7 +30,7 @@
   <shape type="sphere">
     <point name="center" x="0" y="1.7" z="0"/>
     <float name="radius" value="0.15"/>
-    <emitter type="area"><rgb name="radiance" value="40"/></emitter>
+    <emitter type="area"><rgb name="radiance" value="12"/></emitter>
   </shape>
   <shape type="sphere">
     <point name="center" x="-0.4" y="0.35" z="0"/>
