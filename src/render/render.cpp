@@ -169,6 +169,7 @@ public:
     }
     case Emitter::Kind::mesh_area: {
       const Shape& shape = s_.shapes[size_t(e.shape)];
+      if (!(shape.area > 0) || shape.area_cdf.empty()) return false;
       const double x = u.x * shape.area;
       const auto it = std::lower_bound(shape.area_cdf.begin(), shape.area_cdf.end(), x);
       const size_t t = std::min(size_t(it - shape.area_cdf.begin()), shape.area_cdf.size() - 1);
@@ -179,7 +180,7 @@ public:
                c = shape.positions[shape.indices[3 * t + 2]];
       const double su = std::sqrt(ux);
       const V3 q = (1 - su) * a + su * (1 - u.y) * b + su * u.y * c;
-      const V3 d = q - sh.p;
+      const V3 d = q - sh.origin(); // from the shadow ray's origin, which is offset
       const double dist = length(d);
       if (!(dist > 0)) return false;
       ls.w = d / dist;
@@ -191,7 +192,7 @@ public:
       break;
     }
     case Emitter::Kind::point: {
-      const V3 d = e.position - sh.p;
+      const V3 d = e.position - sh.origin();
       const double dist = length(d);
       if (!(dist > 0)) return false;
       ls.w = d / dist, ls.dist = dist, ls.pdf = 1, ls.delta = true;

@@ -218,6 +218,41 @@ TEST(Mis, BsdfAndEmitterSamplingAgree) {
   }
 }
 
+// Mesh area lights, point lights, the constant environment and a delta sun: MIS and
+// emitter-only agree, BSDF-only agrees where it can reach the light (not for delta lights).
+TEST(Mis, OtherEmitterKindsAgree) {
+  auto scene = [](int ne, int nb, const std::string& light) {
+    return nr::load_scene_string(plane_scene(light + R"(
+  <shape type="cube"><transform name="to_world"><scale value="0.3"/><translate z="0.3"/></transform></shape>)",
+                                             "direct",
+                                             "<integer name=\"emitter_samples\" value=\"" +
+                                                 std::to_string(ne) +
+                                                 "\"/><integer name=\"bsdf_samples\" value=\"" +
+                                                 std::to_string(nb) + "\"/>"),
+                                 "kinds");
+  };
+  const std::string area =
+      R"(<shape type="rectangle"><transform name="to_world"><scale value="0.5"/>
+    <rotate x="1" angle="180"/><translate x="0.8" z="1.2"/></transform>
+    <emitter type="area"><rgb name="radiance" value="3"/></emitter></shape>)";
+  const std::string env =
+      R"(<emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>)";
+  for (const std::string& light : {area, env}) {
+    const Estimate e = image_mean(*scene(1, 0, light), opts(nr::LightSampling::radial, 16), 6);
+    const Estimate m = image_mean(*scene(1, 1, light), opts(nr::LightSampling::radial, 16), 6);
+    const Estimate b = image_mean(*scene(0, 1, light), opts(nr::LightSampling::radial, 32), 6);
+    expect_agree(e, m, "emitter-only vs MIS");
+    expect_agree(e, b, "emitter-only vs BSDF-only");
+  }
+  const std::string delta = R"(<emitter type="point"><point name="position" x="0.5" y="0.5" z="1"/>
+    <rgb name="intensity" value="2"/></emitter>
+    <emitter type="directional"><vector name="direction" x="0.3" y="0.2" z="-1"/><rgb name="irradiance" value="1"/></emitter>)";
+  const Estimate e = image_mean(*scene(1, 0, delta), opts(nr::LightSampling::radial, 4), 3);
+  const Estimate m = image_mean(*scene(1, 1, delta), opts(nr::LightSampling::radial, 4), 3);
+  EXPECT_GT(e.mean, 0);
+  EXPECT_NEAR(e.mean, m.mean, 1e-6 * e.mean); // BSDF samples never reach delta lights
+}
+
 TEST(Path, DepthTwoEqualsDirectLighting) {
   const auto path = nr::load_scene_string(glossy_scene(1, 1, "path"), "path");
   const auto direct = nr::load_scene_string(glossy_scene(1, 1), "direct");
