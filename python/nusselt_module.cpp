@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -27,74 +28,123 @@ struct Arg {
   int trailing; // 0: scalar per element; k: last axis of length k
 };
 
+// One argument after preparation: contiguous float64 values and how element i (of the
+// broadcast shape, flattened) finds its own.
+struct Input {
+  py::array_t<double, py::array::c_style | py::array::forcecast> array; // unused for a scalar
+  bool is_scalar = false;
+  double scalar = 0;
+  const double* data = nullptr;
+  int width = 1;                    // values per element (the trailing axis, or 1)
+  std::vector<py::ssize_t> core;    // shape without the trailing axis
+  std::vector<py::ssize_t> strides; // element strides over the broadcast shape (0: repeated)
+  enum { repeated, full, general } mode = general;
+};
+
 struct Prepared {
   std::vector<py::ssize_t> shape; // broadcast shape, without trailing axes
   size_t n = 0;
-  std::vector<py::array_t<double>> arrays; // contiguous float64, broadcast
-  std::vector<const double*> data;
+  std::vector<Input> in;
+  // First value of argument k for element i.
+  const double* at(size_t k, size_t i) const {
+    const Input& a = in[k];
+    if (a.mode == Input::repeated) return a.data;
+    if (a.mode == Input::full) return a.data + i * size_t(a.width);
+    size_t off = 0;
+    for (size_t d = shape.size(); d-- > 0;) {
+      const size_t ext = size_t(shape[d]);
+      off += (i % ext) * size_t(a.strides[d]);
+      i /= ext;
+    }
+    return a.data + off * size_t(a.width);
+  }
 };
 
-std::string shape_str(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
-    s += std::to_string(a.shape(i));
-    if (a.ndim() == 1 || i + 1 < a.ndim()) s += i + 1 < a.ndim() ? ", " : ",";
-  }
-  return s + ")";
+std::string shape_str(const std::vector<py::ssize_t>& s, int trailing) {
+  std::string out = "(";
+  std::vector<py::ssize_t> all = s;
+  if (trailing > 0) all.push_back(trailing);
+  for (size_t i = 0; i < all.size(); ++i)
+    out += std::to_string(all[i]) + (all.size() == 1 ? "," : i + 1 < all.size() ? ", " : "");
+  return out + ")";
 }
 
+// numpy-style broadcasting done here, with the C API only (no Python-level numpy calls):
+// Python floats and ints take a fast path, arrays are converted to contiguous float64.
 Prepared prepare(const std::vector<Arg>& args, const std::vector<py::object>& objs) {
-  py::module_ np = py::module_::import("numpy");
-  std::vector<py::array> arrs;
-  py::list cores;
-  for (size_t k = 0; k < args.size(); ++k) {
-    py::array a;
-    try {
-      a = np.attr("asarray")(objs[k], "dtype"_a = "float64");
-    } catch (py::error_already_set&) {
-      throw py::value_error(std::string(args[k].name) + " must be a number or an array of numbers");
-    }
-    const int t = args[k].trailing;
-    if (t > 0 && (a.ndim() < 1 || a.shape(a.ndim() - 1) != t))
-      throw py::value_error(std::string(args[k].name) + " must have shape (..., " +
-                            std::to_string(t) + "), got " + shape_str(a));
-    if (np.attr("isnan")(a).attr("any")().cast<bool>())
-      throw py::value_error(std::string(args[k].name) + " contains NaN");
-    py::tuple core(a.ndim() - (t > 0 ? 1 : 0));
-    for (py::ssize_t i = 0; i < py::ssize_t(core.size()); ++i) core[i] = a.shape(i);
-    cores.append(core);
-    arrs.push_back(a);
-  }
-  py::tuple shape;
-  try {
-    shape = np.attr("broadcast_shapes")(*cores);
-  } catch (py::error_already_set&) {
-    std::string msg = "arguments cannot be broadcast together:";
-    for (size_t k = 0; k < args.size(); ++k)
-      msg += std::string(k ? "," : "") + " " + args[k].name + " " + shape_str(arrs[k]);
-    throw py::value_error(msg);
-  }
   Prepared p;
-  p.n = 1;
-  for (auto s : shape) {
-    p.shape.push_back(s.cast<py::ssize_t>());
-    p.n *= size_t(p.shape.back());
-  }
   for (size_t k = 0; k < args.size(); ++k) {
-    py::list full(shape);
-    if (args[k].trailing > 0) full.append(args[k].trailing);
-    py::array b = np.attr("ascontiguousarray")(np.attr("broadcast_to")(arrs[k], py::tuple(full)),
-                                               "dtype"_a = "float64");
-    p.arrays.push_back(b.cast<py::array_t<double>>());
-    p.data.push_back(p.arrays.back().data());
+    Input in;
+    const int t = args[k].trailing;
+    in.width = t > 0 ? t : 1;
+    const py::handle o = objs[k];
+    std::vector<py::ssize_t> full_shape;
+    if (t == 0 && (PyFloat_CheckExact(o.ptr()) || PyLong_CheckExact(o.ptr()))) {
+      in.is_scalar = true;
+      in.scalar = o.cast<double>(); // data is pointed at it once `in` has its final address
+    } else {
+      in.array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
+      if (!in.array) {
+        PyErr_Clear();
+        throw py::value_error(std::string(args[k].name) +
+                              " must be a number or an array of numbers");
+      }
+      in.data = in.array.data();
+      full_shape.assign(in.array.shape(), in.array.shape() + in.array.ndim());
+    }
+    if (t > 0 && (full_shape.empty() || full_shape.back() != t))
+      throw py::value_error(std::string(args[k].name) + " must have shape (..., " +
+                            std::to_string(t) + "), got " + shape_str(full_shape, 0));
+    const size_t count = in.is_scalar ? 1 : size_t(in.array.size());
+    const double* values = in.is_scalar ? &in.scalar : in.data;
+    for (size_t j = 0; j < count; ++j)
+      if (std::isnan(values[j])) throw py::value_error(std::string(args[k].name) + " contains NaN");
+    in.core.assign(full_shape.begin(), full_shape.end() - (t > 0 ? 1 : 0));
+    p.in.push_back(std::move(in));
+  }
+  // Broadcast shape: align on the right, extents equal or 1.
+  size_t nd = 0;
+  for (const Input& in : p.in) nd = std::max(nd, in.core.size());
+  p.shape.assign(nd, 1);
+  for (size_t k = 0; k < p.in.size(); ++k) {
+    const Input& in = p.in[k];
+    for (size_t j = 0; j < in.core.size(); ++j) {
+      py::ssize_t& s = p.shape[nd - in.core.size() + j];
+      const py::ssize_t e = in.core[j];
+      if (e == s || e == 1) continue;
+      if (s == 1) {
+        s = e;
+        continue;
+      }
+      std::string msg = "arguments cannot be broadcast together:";
+      for (size_t m = 0; m < args.size(); ++m)
+        msg += std::string(m ? "," : "") + " " + args[m].name + " " +
+               shape_str(p.in[m].core, args[m].trailing);
+      throw py::value_error(msg);
+    }
+  }
+  p.n = 1;
+  for (py::ssize_t s : p.shape) p.n *= size_t(s);
+  for (Input& in : p.in) {
+    if (in.is_scalar) in.data = &in.scalar;
+    size_t size = 1;
+    for (py::ssize_t e : in.core) size *= size_t(e);
+    in.strides.assign(nd, 0);
+    size_t stride = 1;
+    for (size_t j = in.core.size(); j-- > 0;) {
+      if (in.core[j] != 1) in.strides[nd - in.core.size() + j] = py::ssize_t(stride);
+      stride *= size_t(in.core[j]);
+    }
+    in.mode = size == 1 ? Input::repeated : size == p.n ? Input::full : Input::general;
   }
   return p;
 }
 
 void check_unit_square(const Prepared& p, size_t k) {
-  const double* u = p.data[k];
-  for (size_t i = 0; i < 2 * p.n; ++i)
-    if (!(u[i] >= 0 && u[i] <= 1)) throw py::value_error("u must lie in [0, 1]^2");
+  const Input& in = p.in[k];
+  const size_t count = in.is_scalar ? 1 : size_t(in.array.size());
+  for (size_t i = 0; i < count; ++i)
+    if (!(in.data[i] >= 0 && in.data[i] <= 1)) throw py::value_error("u must lie in [0, 1]^2");
 }
 
 Map parse_map(const std::string& m) {
@@ -144,7 +194,7 @@ Failure loop(const Prepared& p, size_t key_args, const std::vector<int>& key_wid
   for (size_t i = 0; i < p.n; ++i) {
     key.clear();
     for (size_t k = 0; k < key_args; ++k)
-      for (int c = 0; c < key_width[k]; ++c) key.push_back(p.data[k][i * key_width[k] + c]);
+      for (int c = 0; c < key_width[k]; ++c) key.push_back(p.at(k, i)[c]);
     if (!have || std::memcmp(key.data(), prev.data(), key.size() * sizeof(double)) != 0) {
       cap = build(key.data());
       prev = key;
@@ -171,10 +221,12 @@ enum class Kind { local, sphere, sun };
 
 std::vector<Arg> light_args(Kind k) {
   switch (k) {
-  case Kind::local: return {{"alpha", 0}, {"beta", 0}};
+  case Kind::local:
+    return {{"alpha", 0}, {"beta", 0}};
   case Kind::sphere:
     return {{"center", 3}, {"radius", 0}, {"points", 3}, {"normals", 3}};
-  case Kind::sun: return {{"direction", 3}, {"angular_radius", 0}, {"normals", 3}};
+  case Kind::sun:
+    return {{"direction", 3}, {"angular_radius", 0}, {"normals", 3}};
   }
   return {};
 }
@@ -188,10 +240,11 @@ std::vector<int> widths(const std::vector<Arg>& a) {
 template <class T>
 ProjectedCap<T> build_cap(Kind k, const double* v) {
   switch (k) {
-  case Kind::local: return ProjectedCap<T>::local(T(v[0]), T(v[1]));
+  case Kind::local:
+    return ProjectedCap<T>::local(T(v[0]), T(v[1]));
   case Kind::sphere:
-    return ProjectedCap<T>::sphere({T(v[0]), T(v[1]), T(v[2])}, T(v[3]), {T(v[4]), T(v[5]), T(v[6])},
-                                   {T(v[7]), T(v[8]), T(v[9])});
+    return ProjectedCap<T>::sphere({T(v[0]), T(v[1]), T(v[2])}, T(v[3]),
+                                   {T(v[4]), T(v[5]), T(v[6])}, {T(v[7]), T(v[8]), T(v[9])});
   case Kind::sun:
     return ProjectedCap<T>::distant({T(v[0]), T(v[1]), T(v[2])}, T(v[3]),
                                     {T(v[4]), T(v[5]), T(v[6])});
@@ -211,7 +264,7 @@ py::tuple sample_impl(Kind kind, const std::vector<py::object>& objs, Map map) {
   py::array_t<T> dirs = make_out<T>(p.shape, 3), pdf = make_out<T>(p.shape, 0);
   T* d = dirs.mutable_data();
   T* q = pdf.mutable_data();
-  const double* u = p.data[nk];
+  const size_t ku = nk;
   const bool world = kind != Kind::local;
   Failure f;
   {
@@ -219,7 +272,8 @@ py::tuple sample_impl(Kind kind, const std::vector<py::object>& objs, Map map) {
     f = loop<T>(
         p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
         [&](const ProjectedCap<T>& cap, size_t i) {
-          const DirectionSample<T> s = cap.sample(map, {T(u[2 * i]), T(u[2 * i + 1])});
+          const double* u = p.at(ku, i);
+          const DirectionSample<T> s = cap.sample(map, {T(u[0]), T(u[1])});
           const Vec3<T> w = world ? s.direction : s.local;
           d[3 * i] = w.x;
           d[3 * i + 1] = w.y;
@@ -239,14 +293,15 @@ py::array pdf_impl(Kind kind, const std::vector<py::object>& objs, Map map, bool
   const Prepared p = prepare(args, objs);
   py::array_t<T> out = make_out<T>(p.shape, inverse ? 2 : 0);
   T* o = out.mutable_data();
-  const double* w = p.data[nk];
+  const size_t kw = nk;
   Failure f;
   {
     py::gil_scoped_release nogil;
     f = loop<T>(
         p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
         [&](const ProjectedCap<T>& cap, size_t i) {
-          const Vec3<T> dir{T(w[3 * i]), T(w[3 * i + 1]), T(w[3 * i + 2])};
+          const double* w = p.at(kw, i);
+          const Vec3<T> dir{T(w[0]), T(w[1]), T(w[2])};
           if (inverse) {
             const Vec2<T> uv = cap.invert(map, dir);
             o[2 * i] = uv.x;
@@ -318,7 +373,9 @@ PYBIND11_MODULE(nusselt, m) {
   m.def(
       "sample",
       [](py::object alpha, py::object beta, py::object u, const std::string& map,
-         py::object dtype) { return sample_any(Kind::local, {alpha, beta, u}, map, dtype); },
+         py::object dtype) {
+        return sample_any(Kind::local, {alpha, beta, u}, map, dtype);
+      },
       "alpha"_a, "beta"_a, "u"_a, "map"_a = "radial", "dtype"_a = f32,
       "u (..., 2) in [0,1]^2 -> (directions (..., 3), pdf (...)) in the local frame; pdf is "
       "with respect to solid angle (cos(theta)/F for the projected maps). A cap entirely "
@@ -326,13 +383,17 @@ PYBIND11_MODULE(nusselt, m) {
   m.def(
       "pdf",
       [](py::object alpha, py::object beta, py::object dirs, const std::string& map,
-         py::object dtype) { return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, false); },
+         py::object dtype) {
+        return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, false);
+      },
       "alpha"_a, "beta"_a, "directions"_a, "map"_a = "radial", "dtype"_a = f32,
       "Solid-angle pdf of unit local directions (..., 3): 0 outside the (visible) cap.");
   m.def(
       "invert",
       [](py::object alpha, py::object beta, py::object dirs, const std::string& map,
-         py::object dtype) { return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, true); },
+         py::object dtype) {
+        return pdf_any(Kind::local, {alpha, beta, dirs}, map, dtype, true);
+      },
       "alpha"_a, "beta"_a, "directions"_a, "map"_a = "radial", "dtype"_a = f32,
       "Inverse of sample(): unit local directions (..., 3) inside the visible cap -> u (..., 2).");
 
@@ -350,8 +411,7 @@ PYBIND11_MODULE(nusselt, m) {
          const std::string& map, py::object dtype) {
         return sample_any(Kind::sphere, {c, r, p, n, u}, map, dtype);
       },
-      "center"_a, "radius"_a, "points"_a, "normals"_a, "u"_a, "map"_a = "radial",
-      "dtype"_a = f32,
+      "center"_a, "radius"_a, "points"_a, "normals"_a, "u"_a, "map"_a = "radial", "dtype"_a = f32,
       "World-space sampling of a sphere light (center (..., 3), radius (...)) from shading "
       "points (..., 3) with normals (..., 3, need not be unit): (directions, pdf). A point "
       "inside the sphere samples the cosine-weighted hemisphere.");
@@ -384,19 +444,25 @@ PYBIND11_MODULE(nusselt, m) {
   m.def(
       "sample_sun",
       [](py::object d, py::object a, py::object n, py::object u, const std::string& map,
-         py::object dtype) { return sample_any(Kind::sun, {d, a, n, u}, map, dtype); },
-      "direction"_a, "angular_radius"_a, "normals"_a, "u"_a, "map"_a = "radial",
-      "dtype"_a = f32, "World-space sampling of a distant light: (directions, pdf).");
+         py::object dtype) {
+        return sample_any(Kind::sun, {d, a, n, u}, map, dtype);
+      },
+      "direction"_a, "angular_radius"_a, "normals"_a, "u"_a, "map"_a = "radial", "dtype"_a = f32,
+      "World-space sampling of a distant light: (directions, pdf).");
   m.def(
       "pdf_sun",
       [](py::object d, py::object a, py::object n, py::object dirs, const std::string& map,
-         py::object dtype) { return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, false); },
+         py::object dtype) {
+        return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, false);
+      },
       "direction"_a, "angular_radius"_a, "normals"_a, "directions"_a, "map"_a = "radial",
       "dtype"_a = f32, "Solid-angle pdf of unit world directions for a distant light.");
   m.def(
       "invert_sun",
       [](py::object d, py::object a, py::object n, py::object dirs, const std::string& map,
-         py::object dtype) { return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, true); },
+         py::object dtype) {
+        return pdf_any(Kind::sun, {d, a, n, dirs}, map, dtype, true);
+      },
       "direction"_a, "angular_radius"_a, "normals"_a, "directions"_a, "map"_a = "radial",
       "dtype"_a = f32, "Inverse of sample_sun(): world directions -> u (..., 2).");
 }
