@@ -49,7 +49,7 @@ int cmd_report(int argc, char** argv) {
                "offline), results.json, EXR/PNG images, error maps, crops, convergence plots "
                "and map figures. Plots need /usr/bin/python3 with matplotlib.",
                "report");
-  std::string scene, output = "report", spp_list = "1,4,16,64";
+  std::string scene, output = "report", spp_list = "1,4,16,64", timing = "cpu";
   std::vector<std::string> defines, crops;
   double time_budget = 0;
   double error_clamp = 1.0;
@@ -79,6 +79,10 @@ int cmd_report(int argc, char** argv) {
   app.add_option("--error-clamp", error_clamp,
                  "measure errors on radiance clamped to [0, C] so that directly visible "
                  "emitters do not dominate (default 1, the displayed range; 0: no clamping)");
+  app.add_option("--timing", timing,
+                 "cpu: time is the render's CPU seconds, all threads (robust to other load; "
+                 "default) | wall: wall-clock seconds")
+      ->check(CLI::IsMember({"cpu", "wall"}));
   app.add_flag("--no-plots", no_plots, "skip the matplotlib plots (no Python needed)");
   app.add_flag("--keep-data", keep_data, "keep per-pixel error arrays (.npy) in OUT/data");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
@@ -112,6 +116,7 @@ int cmd_report(int argc, char** argv) {
     o.keep_data = keep_data;
     o.progress = !quiet;
     o.crop_count = crop_count;
+    o.cpu_timing = timing == "cpu";
     for (const std::string& d : defines) {
       const size_t eq = d.find('=');
       if (eq == std::string::npos || eq == 0)

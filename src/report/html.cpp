@@ -139,7 +139,7 @@ const char* kViewerScript = R"JS(
     err.src = x.error_png;
     label.textContent = r.strategy + ' / ' + r.sampler + ', ' + x.spp + ' spp';
     info.textContent = r.strategy + ' / ' + r.sampler + ': ' + x.spp + ' spp, ' +
-        x.seconds.toPrecision(3) + ' s, RMSE ' + x.rmse.toPrecision(4) + ', relMSE ' +
+        x.seconds.toPrecision(3) + ' s ' + data.timing + ', RMSE ' + x.rmse.toPrecision(4) + ', relMSE ' +
         x.relmse.toPrecision(4) + ', efficiency ' + x.efficiency.toPrecision(4) +
         ' (' + x.efficiency_vs_cone.toPrecision(3) + 'x cone)';
     clip();
@@ -155,11 +155,12 @@ const char* kViewerScript = R"JS(
 )JS";
 
 std::string results_table(const Json& res, const char* mode) {
-  std::string h = "<table class=\"results\" data-mode=\"" + std::string(mode) +
-                  "\"><tr>"
-                  "<th>strategy</th><th>sampler</th><th>spp</th><th>time (s)</th><th>RMSE</th>"
-                  "<th>relMSE</th><th>efficiency<br>1/(MSE&middot;s)</th><th>RMSE<br>vs cone</th>"
-                  "<th>efficiency<br>vs cone</th></tr>\n";
+  std::string h =
+      "<table class=\"results\" data-mode=\"" + std::string(mode) +
+      "\"><tr>"
+      "<th>strategy</th><th>sampler</th><th>spp</th><th>CPU (s)</th><th>wall (s)</th><th>RMSE</th>"
+      "<th>relMSE</th><th>efficiency<br>1/(MSE&middot;s)</th><th>RMSE<br>vs cone</th>"
+      "<th>efficiency<br>vs cone</th></tr>\n";
   const Json& rs = get(res, "results");
   for (size_t i = 0; i < rs.size(); ++i) {
     const Json& r = rs.at(i);
@@ -167,9 +168,10 @@ std::string results_table(const Json& res, const char* mode) {
     const std::string key = str(r, "key");
     h += "<tr data-key=\"" + key + "\"><td>" + str(r, "strategy") + "</td><td>" +
          str(r, "sampler") + "</td><td class=\"num\">" + fmt(num(x, "spp"), 10) +
-         "</td><td class=\"num\">" + fixed(num(x, "seconds"), 3) + "</td><td class=\"num\">" +
-         fmt(num(x, "rmse")) + "</td><td class=\"num\">" + fmt(num(x, "relmse")) +
-         "</td><td class=\"num\">" + fmt(num(x, "efficiency")) + "</td>" +
+         "</td><td class=\"num\">" + fixed(num(x, "cpu_seconds"), 3) + "</td><td class=\"num\">" +
+         fixed(num(x, "wall_seconds"), 3) + "</td><td class=\"num\">" + fmt(num(x, "rmse")) +
+         "</td><td class=\"num\">" + fmt(num(x, "relmse")) + "</td><td class=\"num\">" +
+         fmt(num(x, "efficiency")) + "</td>" +
          ratio_cell(num(x, "rmse_vs_cone"), false, "rmse_vs_cone") +
          ratio_cell(num(x, "efficiency_vs_cone"), true, "efficiency_vs_cone") + "</tr>\n";
   }
@@ -185,9 +187,10 @@ std::string image_grid(const Json& res, const char* mode) {
     const std::string name = str(r, "strategy") + " / " + str(r, "sampler");
     h += "<figure>" + img(str(x, "png"), name, "px") +
          img(str(x, "error_png"), name + " error", "px") + "<figcaption><b>" + name +
-         "</b>: " + fmt(num(x, "spp"), 10) + " spp, " + fixed(num(x, "seconds"), 3) + " s, RMSE " +
-         fmt(num(x, "rmse")) + ", relMSE " + fmt(num(x, "relmse")) + " &middot; <a href=\"" +
-         str(x, "exr") + "\">EXR</a></figcaption></figure>\n";
+         "</b>: " + fmt(num(x, "spp"), 10) + " spp, " + fixed(num(x, "seconds"), 3) + " s " +
+         str(res, "timing") + ", RMSE " + fmt(num(x, "rmse")) + ", relMSE " +
+         fmt(num(x, "relmse")) + " &middot; <a href=\"" + str(x, "exr") +
+         "\">EXR</a></figcaption></figure>\n";
   }
   return h + "</div>\n";
 }
@@ -301,7 +304,8 @@ std::string build_html(const Json& res) {
        "</td></tr>"
        "<tr><td>reference</td><td>" +
        str(ref, "strategy") + " / " + str(ref, "sampler") + ", " + fmt(num(ref, "spp"), 10) +
-       " spp, " + fixed(num(ref, "seconds"), 2) + " s; its own estimated MSE " +
+       " spp, " + fixed(num(ref, "seconds"), 2) + " s " + str(res, "timing") + " (" +
+       fixed(num(ref, "wall_seconds"), 2) + " s wall); its own estimated MSE " +
        fmt(num(ref, "estimated_mse"), 3) + " (" + html_escape(str(ref, "estimated_mse_method")) +
        ") = " + fmt(100 * num(ref, "mse_fraction_of_smallest"), 3) +
        "% of the smallest compared MSE &middot; <a href=\"" + str(ref, "exr") +
@@ -311,7 +315,7 @@ std::string build_html(const Json& res) {
   const Json& list = get(res, "spp_list");
   for (size_t i = 0; i < list.size(); ++i) h += (i ? ", " : "") + fmt(list.at(i).number(), 10);
   h += ")</td></tr><tr><td>equal time</td><td>" + fixed(num(res, "time_budget_seconds"), 3) +
-       " s per image (" + html_escape(str(res, "time_budget_source")) +
+       " s " + str(res, "timing") + " per image (" + html_escape(str(res, "time_budget_source")) +
        ")</td></tr>"
        "<tr><td>threads</td><td>" +
        (num(res, "threads") > 0 ? fmt(num(res, "threads"), 10) : std::string("all")) + " (" +
@@ -330,11 +334,12 @@ std::string build_html(const Json& res) {
 
   h += "<h2>Results at equal sample count (" + fmt(max_spp, 10) + " spp)</h2>\n" +
        results_table(res, "equal_spp");
-  h += "<h2>Results at equal time (" + fixed(num(res, "time_budget_seconds"), 3) + " s)</h2>\n" +
-       results_table(res, "equal_time");
+  h += "<h2>Results at equal time (" + fixed(num(res, "time_budget_seconds"), 3) + " s " +
+       str(res, "timing") + ")</h2>\n" + results_table(res, "equal_time");
   const Json& defs = get(res, "definitions");
   h += "<p class=\"small\">MSE: " + html_escape(str(defs, "mse")) +
        ". relMSE: " + html_escape(str(defs, "relmse")) +
+       ". Seconds: " + html_escape(str(defs, "seconds")) +
        ". Efficiency: " + html_escape(str(defs, "efficiency")) +
        ". Ratios: " + html_escape(str(defs, "rmse_vs_cone")) + "; " +
        html_escape(str(defs, "efficiency_vs_cone")) + ".</p>\n";
@@ -375,8 +380,8 @@ std::string build_html(const Json& res) {
   h += "<p>Each image with its per-pixel relative squared error. " +
        (plots ? img("errors/legend.png", "error legend", "legend") : std::string()) + "</p>\n" +
        image_grid(res, "equal_spp");
-  h += "<h2>All images at equal time (" + fixed(num(res, "time_budget_seconds"), 3) + " s)</h2>\n" +
-       image_grid(res, "equal_time");
+  h += "<h2>All images at equal time (" + fixed(num(res, "time_budget_seconds"), 3) + " s " +
+       str(res, "timing") + ")</h2>\n" + image_grid(res, "equal_time");
 
   h += "<h2>Crops</h2>\n<p class=\"small\">Regions chosen from the measured errors (each criterion "
        "takes the "

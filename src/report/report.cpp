@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -43,6 +44,14 @@ const rd::SamplerKind kSamplers[] = {rd::SamplerKind::independent, rd::SamplerKi
 
 ImageView view(const rd::Image& im) {
   return {im.width, im.height, im.rgb.data()};
+}
+
+// CPU time of this process (all threads, user + system), seconds.
+double process_cpu_seconds() {
+  struct rusage ru;
+  if (::getrusage(RUSAGE_SELF, &ru) != 0) return 0;
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
 void make_dir(const std::string& path) {
@@ -157,7 +166,8 @@ private:
 
 struct Run {
   int spp = 0;
-  double seconds = 0;
+  double seconds = 0; // the timing the comparison uses (CPU or wall, ReportOptions::cpu_timing)
+  double wall_seconds = 0, cpu_seconds = 0;
   uint64_t samples = 0;
   ErrorStats stats;
   std::vector<ErrorStats> crop_stats;
@@ -317,6 +327,7 @@ std::string run_report(const ReportOptions& o) {
     for (char c : what) h = (h ^ uint64_t(uint8_t(c))) * 1099511628211ULL;
     return mix64(o.seed * 0x9E3779B97F4A7C15ULL ^ h);
   };
+  double last_cpu = 0, last_wall = 0;
   auto render_one = [&](rd::LightSampling st, rd::SamplerKind sa, int spp,
                         const std::string& what) {
     rd::RenderOptions ro;
@@ -328,7 +339,12 @@ std::string run_report(const ReportOptions& o) {
     ro.width = W;
     ro.height = H;
     ro.progress = false;
-    return rd::render(*scene, ro);
+    const double cpu0 = process_cpu_seconds();
+    rd::RenderResult r = rd::render(*scene, ro);
+    last_cpu = process_cpu_seconds() - cpu0;
+    last_wall = r.seconds;
+    if (o.cpu_timing) r.seconds = last_cpu;
+    return r;
   };
 
   // ---- plan -------------------------------------------------------------------------------
@@ -357,7 +373,7 @@ std::string run_report(const ReportOptions& o) {
 
   // ---- reference: two independent halves, so its own error can be estimated ----------------
   rd::Image reference;
-  double ref_seconds = 0, ref_mse = 0;
+  double ref_seconds = 0, ref_mse = 0, ref_wall = 0;
   {
     // Each half in chunks (independent seeds, weighted by spp) so that progress shows.
     const int chunks = ref_half >= 64 ? 4 : 1;
@@ -379,6 +395,7 @@ std::string run_report(const ReportOptions& o) {
             acc.image.rgb[i] += float(spp) * r.image.rgb[i];
         }
         acc.seconds += r.seconds;
+        ref_wall += last_wall;
         acc.samples += r.samples;
         done += spp;
       }
@@ -408,6 +425,8 @@ std::string run_report(const ReportOptions& o) {
       Run run;
       run.spp = spp;
       run.seconds = r.seconds;
+      run.wall_seconds = last_wall;
+      run.cpu_seconds = last_cpu;
       run.samples = r.samples;
       run.tag = tag;
       run.errors = error_maps(view(r.image), ref_view, o.error_clamp);
@@ -450,6 +469,8 @@ std::string run_report(const ReportOptions& o) {
       Run& run = c.equal_time;
       run.spp = spp;
       run.seconds = r.seconds;
+      run.wall_seconds = last_wall;
+      run.cpu_seconds = last_cpu;
       run.samples = r.samples;
       run.tag = "time";
       run.errors = error_maps(view(r.image), ref_view, o.error_clamp);
@@ -548,6 +569,7 @@ std::string run_report(const ReportOptions& o) {
   res.set("seed", o.seed);
   res.set("spp_list", Json::array_of(spp_list));
   res.set("max_spp", max_spp);
+  res.set("timing", o.cpu_timing ? "cpu" : "wall");
   res.set("time_budget_seconds", budget);
   res.set("time_budget_source", budget_source);
   {
@@ -556,6 +578,7 @@ std::string run_report(const ReportOptions& o) {
     r.set("sampler", "sobol");
     r.set("spp", 2 * ref_half);
     r.set("seconds", ref_seconds);
+    r.set("wall_seconds", ref_wall);
     r.set("estimated_mse", ref_mse);
     r.set("estimated_mse_method", "MSE between two independent halves / 4");
     double smallest = 0;
@@ -581,7 +604,10 @@ std::string run_report(const ReportOptions& o) {
     d.set("rmse", "sqrt(MSE)");
     d.set("relmse", "mean over pixels and channels of (image - reference)^2 / (reference^2 + "
                     "0.01), same clamping");
-    d.set("efficiency", "1 / (MSE x render seconds)");
+    d.set("seconds", o.cpu_timing ? "CPU seconds of the render, all threads (user + system): "
+                                    "robust to other load on the machine"
+                                  : "wall-clock seconds of the render");
+    d.set("efficiency", "1 / (MSE x seconds)");
     d.set("rmse_vs_cone", "RMSE / RMSE of cone sampling with the same sampler (< 1: better)");
     d.set("efficiency_vs_cone",
           "efficiency / efficiency of cone sampling with the same sampler (> 1: better)");
@@ -611,6 +637,8 @@ std::string run_report(const ReportOptions& o) {
     j.set("hdr_mse", r.hdr_mse);
     j.set("spp", r.spp);
     j.set("seconds", r.seconds);
+    j.set("wall_seconds", r.wall_seconds);
+    j.set("cpu_seconds", r.cpu_seconds);
     j.set("samples", r.samples);
     const double eff = r.stats.mse > 0 && r.seconds > 0 ? 1 / (r.stats.mse * r.seconds) : 0;
     const double ceff =
@@ -740,7 +768,7 @@ std::string run_report(const ReportOptions& o) {
     q.set("file", "plots/convergence_time.png");
     q.set("title", "MSE vs render time (whole image); dotted: fitted power law");
     q.set("x", "seconds");
-    q.set("xlabel", "render time (s)");
+    q.set("xlabel", o.cpu_timing ? "render CPU time, all threads (s)" : "render wall time (s)");
     q.set("series", series([](const Run& r) { return r.seconds; },
                            [](const Run& r) { return r.stats.mse; }, "mse_vs_time_fit", ""));
     plots.push(q);

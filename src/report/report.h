@@ -31,6 +31,7 @@ struct ReportOptions {
   bool keep_data = false; // keep the per-pixel error arrays (.npy) in data/
   bool progress = true;
   double error_clamp = 1.0; // errors on radiance clamped to [0, error_clamp]; <= 0: none
+  bool cpu_timing = true;   // time = CPU seconds of the render (all threads); false: wall clock
   int crop_count = 4;
   std::vector<CropRequest> crops; // replaces the automatic choice when given
   std::string command_line;       // recorded in results.json
