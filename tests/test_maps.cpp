@@ -41,7 +41,9 @@ TYPED_TEST(Maps, SamplesAreFiniteInsideTheCapAndAboveTheHorizon) {
                     std::isfinite(ds.pdf))
             << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
         // pdf = cos / F: zero exactly on the horizon (edges of the square may map there)
-        if (m == Map::cone || ds.local.z > T(0)) ASSERT_GT(ds.pdf, T(0)) << case_label(c, m, type_name<T>());
+        if (m == Map::cone || ds.local.z > T(0)) {
+          ASSERT_GT(ds.pdf, T(0)) << case_label(c, m, type_name<T>());
+        }
         const double len = std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z);
         ASSERT_NEAR(len, 1.0, 4 * eps<T>()) << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
         if (m != Map::cone) {
@@ -310,7 +312,9 @@ TEST(MapsRegression, AdversarialInputs) {
     if (cap.empty()) continue;
     EXPECT_LE(double(cap_excess(cap.geometry().beta, cap.geometry().alpha, s.local)),
               cap_tolerance<double>(cap.geometry().alpha, cap.geometry().beta));
-    if (s.local.z > 0) EXPECT_NEAR(cap.pdf(d.map, s.direction), s.pdf, 1e-12 * s.pdf);
+    if (s.local.z > 0) {
+      EXPECT_NEAR(cap.pdf(d.map, s.direction), s.pdf, 1e-12 * s.pdf);
+    }
   }
   // float: tiny caps whose F is not representable are empty, never inf/NaN
   const auto tiny = ProjectedCap<float>::local(1e-30f, 0.5f);

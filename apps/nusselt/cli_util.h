@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/array_io.h"
+
 namespace nusselt::cli {
 
 constexpr int kUsageError = 2;
@@ -16,7 +18,7 @@ struct UsageError : std::runtime_error {
 };
 
 // Runs app.parse(argc, argv) and then body(); --help prints and returns 0; any parse or
-// usage error prints "nusselt <cmd>: error: ..." and returns 2.
+// usage error or unwritable output prints "nusselt <cmd>: error: ..." and returns 2.
 template <class Body>
 int run(CLI::App& app, int argc, char** argv, Body body) {
   try {
@@ -31,6 +33,9 @@ int run(CLI::App& app, int argc, char** argv, Body body) {
   try {
     return body();
   } catch (const UsageError& e) {
+    std::fprintf(stderr, "nusselt %s: error: %s\n", app.get_name().c_str(), e.what());
+    return kUsageError;
+  } catch (const IoError& e) { // an output path that cannot be written: the user's to fix
     std::fprintf(stderr, "nusselt %s: error: %s\n", app.get_name().c_str(), e.what());
     return kUsageError;
   } catch (const std::exception& e) {
