@@ -99,7 +99,7 @@ void run(Reader& r, int kind, Map map) {
     twin = ProjectedCap<double>::sphere(vec_cast<double>(c), double(rad), vec_cast<double>(p),
                                         vec_cast<double>(n));
     if (!cap.valid()) return;
-    ref = sphere_reference(c, rad, p, n);
+    ref = sphere_reference(c, rad, p, n, cap.configuration() == Configuration::inside);
     if (!(rad > 0)) fail("sphere with radius <= 0 accepted", map_name(map), 0);
   } else {
     const Vec3<T> d = r.vec<T>();

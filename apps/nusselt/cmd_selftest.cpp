@@ -200,11 +200,13 @@ Built<T> build(const Light<T>& L) {
     return {ProjectedCap<T>::local(L.alpha, L.beta),
             ProjectedCap<double>::local(double(L.alpha), double(L.beta)),
             local_reference(L.alpha, L.beta)};
-  case Light<T>::sphere:
-    return {ProjectedCap<T>::sphere(L.c, L.r, L.p, L.n),
+  case Light<T>::sphere: {
+    const ProjectedCap<T> cap = ProjectedCap<T>::sphere(L.c, L.r, L.p, L.n);
+    return {cap,
             ProjectedCap<double>::sphere(vec_cast<double>(L.c), double(L.r), vec_cast<double>(L.p),
                                          vec_cast<double>(L.n)),
-            sphere_reference(L.c, L.r, L.p, L.n)};
+            sphere_reference(L.c, L.r, L.p, L.n, cap.configuration() == Configuration::inside)};
+  }
   case Light<T>::distant:
     break;
   }

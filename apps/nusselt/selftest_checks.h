@@ -79,6 +79,10 @@ struct Reference {
   LVec normal{0, 0, 1};    // unit shading normal
   bool hemisphere = false; // point inside the sphere: any direction above the horizon
   bool world = false;      // checks use `direction` and `normal`, not `local`
+  // Conditioning of the set-up itself: the core computes in double, so a world-space cap is
+  // only determined to ~eps_double in the centre and to eps_double tan(alpha) in alpha
+  // (alpha = asin(r / d) with d rounded); added to the inside-the-cap tolerance.
+  ld setup_tol = 0;
 };
 
 // Reference of ProjectedCap<T>::local(alpha, beta).
@@ -90,20 +94,24 @@ Reference local_reference(T alpha, T beta) {
   return r;
 }
 
-// Reference of ProjectedCap<T>::sphere(c, radius, p, n) (p outside the sphere).
+// Reference of ProjectedCap<T>::sphere(c, radius, p, n). core_inside: the cap's own verdict
+// (Configuration::inside), accepted where d and r agree to rounding (a point on the sphere).
 template <class T>
-Reference sphere_reference(Vec3<T> c, T radius, Vec3<T> p, Vec3<T> n) {
+Reference sphere_reference(Vec3<T> c, T radius, Vec3<T> p, Vec3<T> n, bool core_inside) {
   Reference r;
   const LVec v{ld(c.x) - ld(p.x), ld(c.y) - ld(p.y), ld(c.z) - ld(p.z)};
   const ld d = llen(v);
   r.world = true;
   r.normal = lnorm(lvec(n));
-  if (d <= ld(radius)) {
+  if (d <= ld(radius) || (core_inside && d <= ld(radius) * (1 + 1e-14L))) {
     r.hemisphere = true;
     return r;
   }
   r.centre = {v.x / d, v.y / d, v.z / d};
   r.alpha = std::asin(ld(radius) / d);
+  const ld cot = std::sqrt((d - ld(radius)) * (d + ld(radius))); // d cos(alpha)
+  const ld tan_a = cot > 0 ? ld(radius) / cot : 1e300L;
+  r.setup_tol = std::min<ld>(1, 16 * ld(2.220446049250313e-16) * (1 + tan_a));
   return r;
 }
 
@@ -115,6 +123,7 @@ Reference distant_reference(Vec3<T> dir, T angular_radius, Vec3<T> n) {
   r.normal = lnorm(lvec(n));
   r.centre = lnorm(lvec(dir));
   r.alpha = ld(angular_radius);
+  r.setup_tol = 16 * ld(2.220446049250313e-16);
   return r;
 }
 
@@ -134,22 +143,35 @@ inline Vec3<double> twin_dir(const ProjectedCap<double>& twin, Map map, double s
 
 struct Jacobian {
   Vec3<double> ds, dt;
+  bool resolved = true; // both columns well above the rounding of the directions
 };
 
-// d direction / d u by differences with step h; central where possible, one-sided at the
-// edges. side_s, side_t: 0 central, +1 forward, -1 backward.
-inline Jacobian fd_jacobian(const ProjectedCap<double>& twin, Map map, double s, double t, double h,
-                            int side_s, int side_t) {
+// d direction / d u by differences, local to the point: the step is 2^-20, or a quarter of
+// the distance to the nearest edge of that coordinate (the maps have square-root behaviour
+// at some edges, so a wider stencil would not be local); one-sided at an edge.
+// side_s, side_t: 0 central (where it fits), +1 forward, -1 backward.
+inline Jacobian fd_jacobian(const ProjectedCap<double>& twin, Map map, double s, double t,
+                            double h0, int side_s, int side_t) {
+  Jacobian j;
   auto diff = [&](int side, bool along_s) {
-    double lo = along_s ? s : t, hi = lo;
-    if (side >= 0) hi = std::min(1.0, lo + h);
-    if (side <= 0) lo = std::max(0.0, lo - h);
-    const double span = hi - lo;
+    const double x = along_s ? s : t;
+    const double dist = std::min(x, 1 - x);
+    double h = h0;
+    if (dist > 0 && dist < 4 * h0) h = dist / 4;
+    if (h < 0x1p-40) j.resolved = false;
+    double lo = x, hi = x;
+    if (side >= 0) hi = std::min(1.0, x + h);
+    if (side <= 0) lo = std::max(0.0, x - h);
+    if (hi == lo) hi = std::min(1.0, x + h), lo = std::max(0.0, x - h);
     const Vec3<double> a = along_s ? twin_dir(twin, map, hi, t) : twin_dir(twin, map, s, hi);
     const Vec3<double> b = along_s ? twin_dir(twin, map, lo, t) : twin_dir(twin, map, s, lo);
-    return (1 / span) * (a - b);
+    const Vec3<double> d = a - b;
+    if (std::sqrt(dot(d, d)) < 1024 * 2.220446049250313e-16) j.resolved = false;
+    return (1 / (hi - lo)) * d;
   };
-  return {diff(side_s, true), diff(side_t, false)};
+  j.ds = diff(side_s, true);
+  j.dt = diff(side_t, false);
+  return j;
 }
 
 // Smallest singular value of the 3x2 matrix [a b].
@@ -198,7 +220,7 @@ CheckResult check_sample(const ProjectedCap<T>& cap, const ProjectedCap<double>&
   // Inside the cap.
   if (!ref.hemisphere) {
     const ld ang = langle(wn, ref.centre);
-    const ld tol = 4 * eps + 4 * eps * ref.alpha;
+    const ld tol = 4 * eps + 4 * eps * ref.alpha + ref.setup_tol;
     if (ang > ref.alpha + tol) {
       r.flags |= kOutside;
       r.outside_excess = double((ang - ref.alpha) / eps);
@@ -235,7 +257,9 @@ CheckResult check_sample(const ProjectedCap<T>& cap, const ProjectedCap<double>&
   if (r.inverse_error > base_tol || area) {
     const double s = double(u.x), t = double(u.y), h = 0x1p-20;
     const Jacobian j = fd_jacobian(twin, map, s, t, h, 0, 0);
-    const double sm = sigma_min(j);
+    // Where the directions cannot resolve the map (tiny caps, u within 2^-38 of a singular
+    // edge) the inverse is not determined by the direction: not checked.
+    const double sm = j.resolved ? sigma_min(j) : 0.0;
     // Direction error: the rounding of the result to T (and of u to T) plus the double
     // arithmetic of the inverse; du ~ dw / sigma_min.
     const double tol = base_tol + 64 * (double(eps) + 1e-15) / std::max(sm, 1e-300);
