@@ -207,7 +207,9 @@ std::string crops_section(const Json& res) {
          "Pixels x " +
          fmt(num(c, "x"), 6) + "&ndash;" + fmt(num(c, "x") + num(c, "w"), 6) + ", y " +
          fmt(num(c, "y"), 6) + "&ndash;" + fmt(num(c, "y") + num(c, "h"), 6) +
-         "; chosen by: " + html_escape(str(c, "criterion")) + ".</p>\n";
+         "; chosen by: " + html_escape(str(c, "criterion")) +
+         "; the reference's own estimated MSE here: " + fmt(num(c, "reference_estimated_mse"), 3) +
+         ".</p>\n";
     h += "<table class=\"crops\"><tr><td>" +
          img(str(c, "reference_png"), name + " reference", "px") + "<br>reference</td>";
     for (const char* mode : {"equal_spp", "equal_time"}) {
@@ -395,7 +397,8 @@ std::string build_html(const Json& res) {
        "is the fitted convergence rate (MSE &prop; N<sup>rate</sup>; Monte Carlo without "
        "stratification gives "
        "&minus;1, stratified projected sampling of smooth unoccluded regions better than "
-       "&minus;1.5).</p>\n";
+       "&minus;1.5). The dashed horizontal line is the reference's own estimated MSE: curves "
+       "that reach it flatten because the reference, not the image, is then the limit.</p>\n";
   h += rates_table(res);
   if (plots) {
     h += "<div class=\"grid grid2 plots\">";

@@ -374,6 +374,7 @@ std::string run_report(const ReportOptions& o) {
   // ---- reference: two independent halves, so its own error can be estimated ----------------
   rd::Image reference;
   double ref_seconds = 0, ref_mse = 0, ref_wall = 0;
+  ErrorMaps ref_floor;
   {
     // Each half in chunks (independent seeds, weighted by spp) so that progress shows.
     const int chunks = ref_half >= 64 ? 4 : 1;
@@ -406,7 +407,10 @@ std::string run_report(const ReportOptions& o) {
     rd::RenderResult b = half("B");
     ref_seconds = a.seconds + b.seconds;
     // MSE(a, b) = 2 var(half); the mean of the halves has var(half) / 2.
-    ref_mse = stats(error_maps(view(a.image), view(b.image), o.error_clamp)).mse / 4;
+    ref_floor = error_maps(view(a.image), view(b.image), o.error_clamp);
+    for (double& v : ref_floor.se) v /= 4; // per-pixel estimate of the reference's own error
+    for (double& v : ref_floor.rse) v /= 4;
+    ref_mse = stats(ref_floor).mse;
     reference = a.image;
     for (size_t i = 0; i < reference.rgb.size(); ++i)
       reference.rgb[i] = 0.5f * (a.image.rgb[i] + b.image.rgb[i]);
@@ -623,6 +627,8 @@ std::string run_report(const ReportOptions& o) {
     q.set("label", cc.label);
     q.set("criterion", cc.why);
     q.set("reference_png", "crops/" + cc.name + "_reference.png");
+    q.set("reference_estimated_mse",
+          stats(ref_floor, cc.rect.x, cc.rect.y, cc.rect.w, cc.rect.h).mse);
     cj.push(q);
   }
   res.set("crops", cj);
@@ -739,8 +745,15 @@ std::string run_report(const ReportOptions& o) {
       }
       return list;
     };
-    auto guides = [&](double y0) {
+    auto guides = [&](double y0, double floor) {
       Json g = Json::array();
+      if (floor > 0) {
+        Json q = Json::object();
+        q.set("label", "reference noise floor");
+        q.set("x", Json::array_of(std::vector<double>{double(spp_list.front()), double(max_spp)}));
+        q.set("y", Json::array_of(std::vector<double>{floor, floor}));
+        g.push(q);
+      }
       for (double rate : {-1.0, -1.5, -2.0}) {
         Json q = Json::object();
         char lab[32];
@@ -762,7 +775,7 @@ std::string run_report(const ReportOptions& o) {
     p.set("xlabel", "samples per pixel");
     p.set("series", series([](const Run& r) { return double(r.spp); },
                            [](const Run& r) { return r.stats.mse; }, "mse_vs_spp_fit", ""));
-    p.set("guides", guides(y0));
+    p.set("guides", guides(y0, ref_mse));
     plots.push(p);
     Json q = Json::object();
     q.set("file", "plots/convergence_time.png");
@@ -783,7 +796,8 @@ std::string run_report(const ReportOptions& o) {
                              "crop_mse_vs_spp_fit", crops[k].name));
       double cy0 = 0;
       for (const Combo& cb : combos) cy0 = std::max(cy0, cb.runs.front().crop_stats[k].mse);
-      c.set("guides", guides(cy0));
+      const Rect& cr = crops[k].rect;
+      c.set("guides", guides(cy0, stats(ref_floor, cr.x, cr.y, cr.w, cr.h).mse));
       plots.push(c);
     }
   }
