@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,7 +21,7 @@ namespace {
 constexpr const char* kInstallHint =
     "install Debian's python3-matplotlib and python3-numpy (apt-get install python3-matplotlib "
     "python3-numpy), or point NUSSELT_PYTHON at a Python 3 that has matplotlib; "
-    "--no-plots skips the plots";
+    "`nusselt report --no-plots` skips the plots";
 
 bool is_executable(const std::string& path) {
   return ::access(path.c_str(), X_OK) == 0;
@@ -29,7 +30,7 @@ bool is_executable(const std::string& path) {
 // Runs interpreter with args, feeding `input` on stdin; returns the exit status
 // (128 + signal when killed, -1 when it could not start).
 int spawn_with_stdin(const std::string& interpreter, const std::vector<std::string>& args,
-                     const std::string& input, const std::string& cwd = "") {
+                     const std::string& input, const std::string& cwd = "", bool quiet = false) {
   int fds[2];
   if (::pipe(fds) != 0) return -1;
   posix_spawn_file_actions_t actions;
@@ -37,6 +38,10 @@ int spawn_with_stdin(const std::string& interpreter, const std::vector<std::stri
   posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  }
 #if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 29))
   if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
 #else
@@ -107,7 +112,7 @@ const std::string& plot_script_source() {
 
 void check_plotting() {
   const std::string py = python_interpreter();
-  const int rc = spawn_with_stdin(py, {"-c", "import matplotlib, numpy"}, std::string());
+  const int rc = spawn_with_stdin(py, {"-c", "import matplotlib, numpy"}, std::string(), "", true);
   if (rc == -1) throw PlotError("cannot run '" + py + "': " + kInstallHint);
   if (rc != 0) throw PlotError("'" + py + "' cannot import matplotlib and numpy: " + kInstallHint);
 }
