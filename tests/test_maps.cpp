@@ -173,9 +173,12 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
           int it = 0;
           const PlanePoint p = m == Map::parallel ? detail::parallel_lower_band(g, s, g.parallel_switch, &it)
                                                   : detail::radial_circle_sector(g, s, g.radial_switch, &it);
+          // 1 - u at the switch without cancellation: F/2 - switch = (ax ay / 2)(v - sin v),
+          // v = pi - 2 asin(yl/ay) = 2 asin(sqrt(ay^2 - yl^2) / ay)
+          const double v = 2 * std::asin(std::sqrt(g.ay2_minus_yl2) / g.ay);
+          const double u_comp = g.ax * g.ay * detail::x_minus_sin(v) / g.projected_solid_angle;
           const PlanePoint q = m == Map::parallel
-                                   ? detail::parallel_ellipse_band(g, s, g.parallel_switch,
-                                                                   1 - 2 * g.parallel_switch / g.projected_solid_angle, &it)
+                                   ? detail::parallel_ellipse_band(g, s, g.parallel_switch, u_comp, &it)
                                    : detail::radial_ellipse_sector(g, s, g.radial_switch);
           // tolerance: 1e-9 of the region, or 1e-12 of the map's slope in t there (a thin
           // ellipse makes the map steep: a t-ulp then moves the point by more than 1e-9)

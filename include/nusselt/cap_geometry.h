@@ -72,6 +72,8 @@ struct CapGeometry {
   double sin_alpha_minus_abs_beta = 0; // sin(alpha - |beta|)
   double cos_alpha_minus_cos_beta = 0;  // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
   double xl = 0, yl = 0;          // tangency point of ellipse and unit circle
+  double ay2_minus_yl2 = 0;       // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
+  double dxl = 0;                 // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
   double phi_l = 0;               // its polar angle about the ellipse centre
   double psi_l = 0;               // its polar angle about the origin
   double half_ellipse = 0;        // E: half the (visible) ellipse area
@@ -88,10 +90,38 @@ struct CapGeometry {
 
 namespace detail {
 
+// The unit circle at height y: c = sqrt(1 - y^2) and its offset c - xe from the ellipse
+// centre. Below the tangency height of a partial configuration both come from the
+// tangency point (xl^2 + yl^2 = 1): c^2 = xl^2 + (yl^2 - y^2), c - xe = (xl - xe) +
+// (yl^2 - y^2)/(c + xl), exact where y -> yl -> 1 (a rounded y says little about 1 - y^2).
+struct CircleAt {
+  double c, to_circle;
+};
+
+NUSSELT_HOST_DEVICE inline CircleAt circle_at(const CapGeometry& g, double y) {
+  const bool partial = g.config == Configuration::ellipse_lune || g.config == Configuration::lune;
+  if (partial && y <= g.yl) {
+    const double d = (g.yl - y) * (g.yl + y);
+    const double c = ::sqrt(g.xl * g.xl + d);
+    return {c, g.dxl + d / (c + g.xl)};
+  }
+  const double c = ::sqrt((1 - y) * (1 + y));
+  return {c, g.eps - y * y / (1 + c)};
+}
+
 // Horizontal half-width of the ellipse at height |y| <= ay.
+// x_ell = (ax/ay) sqrt(ay^2 - y^2) = |sin(beta)| sqrt((ay - y)(ay + y)): ay - y is exact
+// where y approaches ay, unlike 1 - (y/ay)^2.
+// For large caps (ay^2 > 1/2) ay^2 - y^2 = (1 - y^2) - cos^2(alpha) instead: the rounding of
+// ay = sin(alpha) near 1 would otherwise dominate ay - y. With a tangency point (partial
+// visibility) ay^2 - y^2 = (ay^2 - yl^2) + (yl - y)(yl + y), exact up to the cusp y = yl,
+// where x_ell(yl) = xl - xe.
 NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, double y) {
-  const double v = y / g.ay;
-  return g.ax * ::sqrt(::fmax(0.0, (1 - v) * (1 + v)));
+  const bool partial = g.config == Configuration::ellipse_lune || g.config == Configuration::lune;
+  const double d2 = partial              ? g.ay2_minus_yl2 + (g.yl - y) * (g.yl + y)
+                    : g.cos2_alpha < 0.5 ? (1 - y) * (1 + y) - g.cos2_alpha
+                                         : (g.ay - y) * (g.ay + y);
+  return g.abs_sin_beta * ::sqrt(::fmax(0.0, d2));
 }
 
 // Gap between the ellipse's right arc and the unit circle at height y (the lune width when
@@ -105,18 +135,24 @@ NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, doubl
 // a sum of non-negative terms.
 // half = x_ell(y) and c = sqrt(1 - y^2) are passed by callers that know them more exactly
 // than a rounded y tells (near the top of a large ellipse, y -> 1).
+// yl2_minus_y2 = yl^2 - y^2, passed where the caller has it without cancellation.
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
-                                                     double c) {
+                                                     double c, double yl2_minus_y2) {
   const double to_circle = g.eps - y * y / (1 + c); // c - xe
   // |cos(b) c - cos(a)|: ellipse case (c < xl): (cos a - cos b) + cos(b) y^2 / (1 + c), both >= 0
   const bool whole = g.config == Configuration::ellipse || g.config == Configuration::inside;
   const double num = whole ? g.cos_alpha_minus_cos_beta + g.cos_beta * y * y / (1 + c)
-                           : g.cos_beta * ::fabs(g.yl - y) * (g.yl + y) / (c + g.xl);
-  return num * num / (to_circle + half);
+                           : g.cos_beta * ::fabs(yl2_minus_y2) / (c + g.xl);
+  return num > 0 ? num * num / (to_circle + half) : 0; // touching: both may vanish
+}
+
+NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
+                                                     double c) {
+  return ellipse_circle_gap(g, y, half, c, (g.yl - y) * (g.yl + y));
 }
 
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y) {
-  return ellipse_circle_gap(g, y, ellipse_half_width(g, y), ::sqrt((1 - y) * (1 + y)));
+  return ellipse_circle_gap(g, y, ellipse_half_width(g, y), circle_at(g, y).c);
 }
 
 // ApE(y) = ax ay I(y/ay, 1): area between x = xe and the ellipse's right arc, heights 0..y.
@@ -239,8 +275,9 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   g.xl = g.cos_alpha / g.cos_beta;
   // yl = sqrt(sin(alpha - beta) sin(alpha + beta)) / cos(beta)
   g.yl = ::fmin(g.ay, ::sqrt(g.sin_alpha_minus_abs_beta * sin_alpha_plus_abs_beta) / g.cos_beta);
-  const double dxl = g.cos_alpha * g.sin_beta * g.sin_beta / g.cos_beta; // xl - xe
-  g.phi_l = ::atan2(g.yl, dxl);
+  g.ay2_minus_yl2 = sqr(g.sin_beta * g.cos_alpha / g.cos_beta);
+  g.dxl = g.cos_alpha * g.sin_beta * g.sin_beta / g.cos_beta;
+  g.phi_l = ::atan2(g.yl, g.dxl);
   g.psi_l = ::atan2(g.yl, g.xl);
   g.half_lune = lune_sweep_area(g, g.yl);
   if (g.config == Configuration::ellipse_lune) {

@@ -17,6 +17,8 @@ struct BandAngle {
 };
 
 NUSSELT_HOST_DEVICE inline BandAngle solve_ellipse_band(double c, double c_comp) {
+  if (!(c > 0)) return {0, 1, 0};      // bottom of the band
+  if (!(c_comp > 0)) return {1, 0, 0}; // top of the ellipse
   if (c <= kHalfPi + 1) {
     // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2]. Guess from w + sin w ~ 2w - w^3/6.
     const double w0 = c / 2 + c * c * c / 96;
@@ -57,15 +59,18 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g
   const double half = g.ax * b.cos_phi;
   const double y = g.ay * b.sin_phi;
   // 1 - y^2 = cos^2(alpha) + (ay cos(phi))^2: exact even where y rounds towards 1
-  const double c = ::sqrt(g.cos2_alpha + sqr(g.ay * b.cos_phi));
-  const double right = 2 * (1 - s) * half + ellipse_circle_gap(g, y, half, c);
+  const double ay_cos = g.ay * b.cos_phi; // sqrt(ay^2 - y^2)
+  const double c = ::sqrt(g.cos2_alpha + ay_cos * ay_cos);
+  // yl^2 - y^2 = (ay^2 - y^2) - (ay^2 - yl^2), exact at the top of the ellipse
+  const double right =
+      2 * (1 - s) * half + ellipse_circle_gap(g, y, half, c, ay_cos * ay_cos - g.ay2_minus_yl2);
   const double left = 2 * s * half + left_gap(g, c, half);
   return {(2 * s - 1) * half, y, right * left};
 }
 
 // Ellipse+lune below y = yl: chord from the ellipse's left arc to the circle.
 NUSSELT_HOST_DEVICE inline double lower_band_width(const CapGeometry& g, double y) {
-  return (g.eps - circle_gap(y)) + ellipse_half_width(g, y);
+  return circle_at(g, y).to_circle + ellipse_half_width(g, y);
 }
 
 // ApC(y) + ApE(y), written as lune + whole ellipse chord so that at y = yl it equals the
@@ -81,12 +86,12 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_lower_band(const CapGeometry& g, 
         *d = lower_band_width(g, y);
         return lower_band_area(g, y);
       },
-      area, 0.0, g.yl, g.yl * area / g.parallel_switch);
+      area, 0.0, g.yl, g.yl * area / g.parallel_switch, 0.0, g.parallel_switch);
   *it = r.iterations;
   const double y = r.x, half = ellipse_half_width(g, y);
-  const double width = (g.eps - circle_gap(y)) + half;
-  const double c = ::sqrt((1 - y) * (1 + y));
-  return {-half + s * width, y, (1 - s) * width * (s * width + left_gap(g, c, half))};
+  const CircleAt ca = circle_at(g, y);
+  const double width = ca.to_circle + half;
+  return {-half + s * width, y, (1 - s) * width * (s * width + left_gap(g, ca.c, half))};
 }
 
 // Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
@@ -98,10 +103,10 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_lune(const CapGeometry& g, double
         *d = ellipse_circle_gap(g, y);
         return lune_sweep_area(g, y);
       },
-      area, 0.0, g.yl, g.yl * (1 - ::sqrt(u_comp)));
+      area, 0.0, g.yl, g.yl * (1 - ::sqrt(u_comp)), 0.0, g.half_lune);
   *it = r.iterations;
   const double y = r.x, half = ellipse_half_width(g, y);
-  const double c = ::sqrt((1 - y) * (1 + y));
+  const double c = circle_at(g, y).c;
   const double width = ellipse_circle_gap(g, y, half, c);
   return {half + s * width, y, (1 - s) * width * (c + g.xe + half + s * width)};
 }

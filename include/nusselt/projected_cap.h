@@ -203,6 +203,8 @@ private:
     const Vec3<double> proj = c - sb * frame_.z;
     const double cb = length(proj);
     frame_.x = cb > 1e-300 ? (1 / cb) * proj : detail::any_orthonormal(frame_.z);
+    // a second Gram-Schmidt pass: proj loses orthogonality when c is nearly along n
+    frame_.x = detail::normalized(frame_.x - dot(frame_.x, frame_.z) * frame_.z);
     frame_.y = cross(frame_.z, frame_.x);
     geo_ = make_cap_geometry(alpha, ::atan2(sb, cb), &status_);
     check_representable();

@@ -29,12 +29,12 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
                                                             double area) {
   const double tp = 2 * (area - g.half_lune) / (g.ax * g.ay);
   const double rs = ::sqrt(s);
-  const double dx = g.ax * rs * ::cos(tp), y = g.ay * rs * ::sin(tp);
-  const double r = ::sqrt(dx * dx + y * y);
-  if (!(r > 0)) return {dx, y, g.one_minus_xe2};
-  const double ct = dx / r;
+  const double ex = g.ax * ::cos(tp), ey = g.ay * ::sin(tp); // the ellipse point
+  const double re = ::sqrt(ex * ex + ey * ey), r = rs * re;   // (no underflow for tiny s)
+  const double dx = rs * ex, y = rs * ey;
+  if (!(re > 0)) return {dx, y, g.one_minus_xe2};
+  const double ct = ex / re;
   const double rc = circle_radius(g, ct), rb = circle_radius(g, -ct);
-  const double re = r / rs;
   const double ze = rim_height(g, one_minus_cos(tp));
   const double width2 = ze * ze / (re + rb) * (rc + re);
   return {dx, y, ray_height2(r, rc, rb, width2 + (1 - s) * re * re)};
@@ -53,7 +53,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_circle_sector(const CapGeometry& g,
         *d = (g.eps * ::cos(psi) + one_minus_cos(psi)) / 2;
         return circle_sector_area_psi(g, psi, sp);
       },
-      area, 0.0, g.psi_l, guess);
+      area, 0.0, g.psi_l, guess, 0.0, g.radial_switch);
   *it = r.iterations;
   const double lambda = ::sqrt(s);
   const double qx = g.eps - one_minus_cos(r.x); // cos psi - xe
@@ -109,7 +109,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
         *d = l.width2 / 2;
         return lune_sector_area(g, l);
       },
-      area, 0.0, g.phi_l, g.phi_l * (1 - ::sqrt(u_comp)));
+      area, 0.0, g.phi_l, g.phi_l * (1 - ::sqrt(u_comp)), 0.0, g.half_lune);
   *it = r.iterations;
   const LuneRay l = lune_ray(g, r.x);
   const double rad = ::sqrt(l.re * l.re + s * l.width2);

@@ -107,9 +107,14 @@ constexpr int kMaxSolveIterations = 100;
 // bracket that shrinks at every step; a step leaving the bracket is replaced by
 // bisection, so it cannot cycle. Stops when the step is below 2 ulp of x: the result is
 // at double precision, not at a tolerance. fn(x, &dfdx) returns f(x).
+// f_lo = f(lo) and f_hi = f(hi) when known: targets at or beyond them return the end
+// point at once (where f' vanishes, e.g. at a cusp, Newton would only crawl there).
 template <class Fn>
 NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, double lo, double hi,
-                                                  double x) {
+                                                  double x, double f_lo = 0,
+                                                  double f_hi = 1.0 / 0.0) {
+  if (!(target > f_lo)) return {lo, 0};
+  if (!(target < f_hi)) return {hi, 0};
   if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
     double d = 0;
