@@ -27,6 +27,13 @@ target_include_directories(nusselt_core INTERFACE
 target_compile_features(nusselt_core INTERFACE cxx_std_17)
 set_target_properties(nusselt_core PROPERTIES EXPORT_NAME core)
 
+# GCC 12's SLP vectoriser folds double(float(x)) back to x when two such conversions are
+# vectorised together (reproducer in docs/performance.md): float rounding of sample
+# coordinates would silently disappear. Disabled for everything this project compiles.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-tree-slp-vectorize>)
+endif()
+
 # Warnings for everything this project compiles.
 add_library(nusselt_warnings INTERFACE)
 target_compile_options(nusselt_warnings INTERFACE
