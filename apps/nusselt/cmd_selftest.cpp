@@ -244,7 +244,9 @@ struct Row {
   uint64_t area_measured = 0;
   double worst_inverse_ratio = 0;
   double worst_outside_ulps = 0;
+  std::string worst_area_at; // the sample of worst_area, for the report
   void merge(const Row& o) {
+    if (o.worst_area > worst_area) worst_area_at = o.worst_area_at;
     samples += o.samples;
     for (int i = 0; i < kFlagCount; ++i) flags[i] += o.flags[i];
     worst_area = std::max(worst_area, o.worst_area);
@@ -346,7 +348,10 @@ void sweep_light(const Light<T>& L, uint64_t per_map, uint64_t seed, Row (&rows)
       ++row.samples;
       if (r.area_error >= 0) {
         ++row.area_measured;
-        row.worst_area = std::max(row.worst_area, r.area_error);
+        if (r.area_error > row.worst_area) {
+          row.worst_area = r.area_error;
+          if (r.area_error > 1e-4) row.worst_area_at = describe(L, kMaps[m], u);
+        }
       }
       if (!(r.flags & kInverse))
         row.worst_inverse_ratio = std::max(row.worst_inverse_ratio, r.inverse_ratio);
@@ -492,6 +497,10 @@ int run_selftest(const Options& opt) {
               "| |dw/ds x dw/dt| pdf - 1 | (double, interior u, alpha >= 1e-4, %" PRIu64
               " points), inv/tol = worst passing inverse error over its tolerance\n",
               total.area_measured);
+  for (int i = 0; i < kRows; ++i)
+    if (!sh.rows[i].worst_area_at.empty())
+      std::printf("  worst_area %.3g: %s\n", sh.rows[i].worst_area,
+                  sh.rows[i].worst_area_at.c_str());
   uint64_t failures = rejected_bad;
   for (int f = 0; f < kFlagCount; ++f)
     if ((1u << f) & kFailureFlags) failures += total.flags[f];

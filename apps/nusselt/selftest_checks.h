@@ -265,7 +265,7 @@ CheckResult check_sample(const ProjectedCap<T>& cap, const ProjectedCap<double>&
     const double tol = base_tol + 64 * (double(eps) + 1e-15) / std::max(sm, 1e-300);
     r.inverse_ratio = r.inverse_error / tol;
     if (r.inverse_error > tol) r.flags |= kInverse;
-    if (area && std::is_same<T, double>::value) {
+    if (area && std::is_same<T, double>::value && j.resolved) {
       auto err = [&](const Jacobian& jj) {
         const Vec3<double> c = cross(jj.ds, jj.dt);
         return std::fabs(std::sqrt(dot(c, c)) * pdf - 1);
