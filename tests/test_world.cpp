@@ -18,16 +18,6 @@ V random_unit(nusselt::Pcg32& rng) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// Distance along w from p to the sphere, or -1 if it misses.
-double hit_sphere(V p, V w, V c, double r) {
-  const V o = p - c;
-  const double b = dot(o, w), cc = dot(o, o) - r * r;
-  const double disc = b * b - cc;
-  if (disc < 0) return -1;
-  const double q = -b - std::sqrt(disc);
-  return q > 0 ? q : -b + std::sqrt(disc);
-}
-
 TEST(World, SphereFrameAndAnglesMatchTheGeometry) {
   nusselt::Pcg32 rng(42);
   for (int i = 0; i < 2000; ++i) {
@@ -69,7 +59,9 @@ TYPED_TEST_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon) {
         // the ray hits the sphere (within float slack at the silhouette)
         const V cw = c - dot(c, w) * w; // closest approach
         EXPECT_LE(length(cw), r * (1 + 64 * eps<T>()) + 1e-12) << map_name(m);
-        if (m != Map::cone) EXPECT_GE(dot(w, vec_cast<double>(vec_cast<T>(n))), -8 * eps<T>());
+        if (m != Map::cone) {
+          EXPECT_GE(dot(w, vec_cast<double>(vec_cast<T>(n))), -8 * eps<T>());
+        }
         ++tested;
       }
   }

@@ -23,14 +23,12 @@ def run_cli(cli, tmp_path, args):
 
 def cli_u(t, dt):
     """The u the CLI sampled with: its s, t columns in the API type. In float they must be
-    float values; GCC 12 at -O3 has been seen to fold double(float(x)) back to x in the
-    CLI's loop (cmd_sample.cpp), so that its float path samples the unrounded double
-    pattern: that is a CLI build bug, reported as an expected failure, not a module one."""
+    float values. GCC 12 folds double(float(x)) back to x when its SLP vectoriser pairs two
+    such conversions, so the project builds with -fno-tree-slp-vectorize (CMakeLists.txt);
+    this checks that the workaround is in force."""
     u = t[:, 0:2].astype(dt)
-    if not np.array_equal(u.astype(np.float64), t[:, 0:2]):
-        pytest.xfail("the CLI's float s,t columns are not float values: its float path was "
-                     "miscompiled (double(float(x)) folded to x; build it with "
-                     "-fno-tree-slp-vectorize or fix cmd_sample.cpp)")
+    assert np.array_equal(u.astype(np.float64), t[:, 0:2]), \
+        "the CLI's float s,t columns are not float values (double(float(x)) folded to x)"
     return u
 
 
