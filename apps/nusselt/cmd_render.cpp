@@ -44,7 +44,9 @@ int cmd_render(int argc, char** argv) {
       ->allow_extra_args(false);
   std::string reference;
   app.add_option("--reference", reference,
-                 "after rendering, print the RMSE against this image (.exr or .pfm) on stdout");
+                 "after rendering, print JSON on stdout: the RMSE against this image (.exr or "
+                 ".pfm), and rmse_masked without pixels near reference values > 1.5 (emitters "
+                 "seen directly)");
   app.add_flag("-q,--quiet", quiet, "no progress bar and no final summary line");
   app.add_flag("--print-default-scene", print_scene, "print the built-in scene's XML and exit");
   return nusselt::cli::run(app, argc, argv, [&] {
@@ -109,11 +111,13 @@ int cmd_render(int argc, char** argv) {
             "reference '" + reference + "' is " + std::to_string(ref.width) + "x" +
             std::to_string(ref.height) + ", the render is " + std::to_string(r.image.width) + "x" +
             std::to_string(r.image.height));
-      std::printf(
-          "{\"light_sampling\": \"%s\", \"spp\": %llu, \"seconds\": %.6g, \"rmse\": %.9g}\n",
-          nr::light_sampling_name(opt.light_sampling),
-          (unsigned long long)(r.samples / (uint64_t(r.image.width) * r.image.height)), r.seconds,
-          nr::rmse(r.image, ref));
+      double kept = 0;
+      const double masked = nr::rmse_masked(r.image, ref, 1.5, &kept);
+      std::printf("{\"light_sampling\": \"%s\", \"spp\": %llu, \"seconds\": %.6g, \"rmse\": "
+                  "%.9g, \"rmse_masked\": %.9g, \"masked_kept\": %.6g}\n",
+                  nr::light_sampling_name(opt.light_sampling),
+                  (unsigned long long)(r.samples / (uint64_t(r.image.width) * r.image.height)),
+                  r.seconds, nr::rmse(r.image, ref), masked, kept);
     }
     return 0;
   });

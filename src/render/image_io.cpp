@@ -187,6 +187,34 @@ double rmse(const Image& a, const Image& b) {
   return a.rgb.empty() ? 0 : std::sqrt(s / double(a.rgb.size()));
 }
 
+double rmse_masked(const Image& a, const Image& ref, double threshold, double* kept) {
+  rmse(a, ref); // size check
+  const int w = ref.width, h = ref.height;
+  std::vector<char> bright(size_t(w) * size_t(h), 0);
+  for (size_t i = 0; i < bright.size(); ++i)
+    for (int c = 0; c < 3; ++c) bright[i] |= !(ref.rgb[3 * i + size_t(c)] <= threshold);
+  double s = 0;
+  size_t n = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool skip = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx >= 0 && xx < w && yy >= 0 && yy < h) skip |= bright[size_t(yy) * w + xx] != 0;
+        }
+      if (skip) continue;
+      ++n;
+      for (int c = 0; c < 3; ++c) {
+        const size_t i = (size_t(y) * w + x) * 3 + size_t(c);
+        const double d = double(a.rgb[i]) - double(ref.rgb[i]);
+        s += d * d;
+      }
+    }
+  if (kept) *kept = bright.empty() ? 0 : double(n) / double(bright.size());
+  return n ? std::sqrt(s / double(3 * n)) : 0;
+}
+
 Image read_image(const std::string& path) {
   const std::string ext = file_extension(path);
   if (ext == ".exr") return read_exr(path);

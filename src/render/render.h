@@ -70,6 +70,12 @@ bool parse_sampler(const std::string&, SamplerKind*);
 // Root-mean-square difference over all pixels and channels (sizes must match, else throws
 // std::invalid_argument).
 double rmse(const Image& a, const Image& b);
+// RMSE over the pixels whose 3x3 neighbourhood in `reference` stays at or below `threshold`
+// in every channel: leaves out emitters seen directly and their anti-aliased edges, whose
+// (strategy-independent) pixel-coverage noise otherwise dominates the RMSE. *kept gets the
+// fraction of pixels used.
+double rmse_masked(const Image& image, const Image& reference, double threshold = 1.5,
+                   double* kept = nullptr);
 
 // Scene facts, for tools and tests.
 struct SceneInfo {

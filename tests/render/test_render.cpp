@@ -357,3 +357,20 @@ TEST(Names, RoundTrip) {
 }
 
 } // namespace
+
+namespace {
+TEST(Images, RmseAndMaskedRmse) {
+  nr::Image a, b;
+  a.width = b.width = 4, a.height = b.height = 4;
+  a.rgb.assign(48, 0.5f);
+  b.rgb.assign(48, 0.5f);
+  b.rgb[0] = 100;   // a bright pixel in the reference's corner: masks its 2x2 neighbourhood
+  a.rgb[47] = 1.5f; // an error far from it
+  double kept = 0;
+  EXPECT_NEAR(nr::rmse(a, b), std::sqrt((99.5 * 99.5 + 1.0) / 48), 1e-9);
+  EXPECT_NEAR(nr::rmse_masked(a, b, 1.5, &kept), std::sqrt(1.0 / 36), 1e-9);
+  EXPECT_DOUBLE_EQ(kept, 12.0 / 16);
+  b.width = 2;
+  EXPECT_THROW(nr::rmse(a, b), std::invalid_argument);
+}
+} // namespace
