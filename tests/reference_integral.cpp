@@ -116,9 +116,12 @@ Real projected_solid_angle(Real alpha, Real beta) {
     if (h <= 0) return Real(0);
     const Real a = std::cos(g) * sb, b = std::sin(g) * cb;
     Real full;
-    if (h >= kPi) full = 2 * kPi * a;
-    else if (a < 0) full = 2 * b * sin_minus_pcos(h); // a = -b cos h: 2(a h + b sin h)
-    else full = 2 * (a * h + b * std::sin(h));
+    if (h >= kPi)
+      full = 2 * kPi * a;
+    else if (a < 0)
+      full = 2 * b * sin_minus_pcos(h); // a = -b cos h: 2(a h + b sin h)
+    else
+      full = 2 * (a * h + b * std::sin(h));
     return full * std::sin(g);
   };
   return integrate_rings(alpha, beta, 0, alpha, ring);

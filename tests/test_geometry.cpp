@@ -18,11 +18,12 @@ struct AB {
 // alphas from 1e-6 to pi/2 (sun-sized and near-hemisphere included); betas uniform over
 // (-alpha, pi/2] plus geometric approaches to -alpha, 0, alpha and pi/2.
 std::vector<AB> area_grid() {
-  const double alphas[] = {1e-6, 1e-4, 0.00465, 0.01, 0.05, 0.1, 0.3, 0.5, 0.8, 1.0, 1.2,
-                           1.4, 1.5, 1.55, kHalfPi - 1e-6, kHalfPi};
+  const double alphas[] = {1e-6, 1e-4, 0.00465, 0.01, 0.05,           0.1,    0.3, 0.5, 0.8, 1.0,
+                           1.2,  1.4,  1.5,     1.55, kHalfPi - 1e-6, kHalfPi};
   std::vector<AB> grid;
   for (double a : alphas) {
-    for (int i = 1; i <= 100; ++i) grid.push_back({a, std::fmin(kHalfPi, -a + (kHalfPi + a) * i / 100)});
+    for (int i = 1; i <= 100; ++i)
+      grid.push_back({a, std::fmin(kHalfPi, -a + (kHalfPi + a) * i / 100)});
     for (int k = 1; k <= 8; ++k) {
       const double f = std::pow(10.0, -k);
       for (double b : {-a * (1 - f), -a * f, a * f, a * (1 - f), a * (1 + f), kHalfPi - f})
@@ -84,7 +85,8 @@ TYPED_TEST(Geometry, SunSizedCapAtEveryElevation) {
   double worst = 0;
   for (int i = 0; i <= 2000; ++i) {
     double beta = -alpha + (kHalfPi + alpha) * std::pow(i / 2000.0, 3); // dense near -alpha
-    if (i % 3 == 0) beta = (i % 2 ? -1 : 1) * std::pow(10.0, -1 - 7.0 * i / 2000); // |beta| < 1e-6 too
+    if (i % 3 == 0)
+      beta = (i % 2 ? -1 : 1) * std::pow(10.0, -1 - 7.0 * i / 2000); // |beta| < 1e-6 too
     beta = std::fmin(beta, kHalfPi);
     const T a = T(alpha), b = T(beta);
     if (!(double(b) > -double(a))) continue;

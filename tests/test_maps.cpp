@@ -45,7 +45,8 @@ TYPED_TEST(Maps, SamplesAreFiniteInsideTheCapAndAboveTheHorizon) {
           ASSERT_GT(ds.pdf, T(0)) << case_label(c, m, type_name<T>());
         }
         const double len = std::sqrt(double(w.x) * w.x + double(w.y) * w.y + double(w.z) * w.z);
-        ASSERT_NEAR(len, 1.0, 4 * eps<T>()) << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
+        ASSERT_NEAR(len, 1.0, 4 * eps<T>())
+            << case_label(c, m, type_name<T>()) << " u=" << u.x << "," << u.y;
         if (m != Map::cone) {
           ASSERT_GE(w.z, T(0)) << case_label(c, m, type_name<T>());
         }
@@ -114,7 +115,8 @@ TYPED_TEST(Maps, InverseRoundTrip) {
         for (int j = 0; j < 40; ++j) {
           const Vec2<T> u{T(0.01 + 0.98 * (i + 0.5) / 40), T(0.01 + 0.98 * (j + 0.5) / 40)};
           const Vec2<T> v = cap.invert(m, cap.sample(m, u).direction);
-          worst = std::fmax(worst, std::fmax(std::fabs(double(v.x - u.x)), std::fabs(double(v.y - u.y))));
+          worst = std::fmax(worst,
+                            std::fmax(std::fabs(double(v.x - u.x)), std::fabs(double(v.y - u.y))));
         }
       std::printf("[ %-40s ] round trip %.2g\n", case_label(c, m, type_name<T>()).c_str(), worst);
       EXPECT_LE(worst, bound) << case_label(c, m, type_name<T>());
@@ -140,12 +142,15 @@ TEST(Maps, JacobianEqualsProjectedSolidAngle) {
           const double s = 0.03 + 0.94 * i / 23, t = 0.03 + 0.94 * j / 23;
           const double area = std::fabs(2 * t - 1) * F / 2;
           if (g.config == Configuration::ellipse_lune && std::fabs(area - sw) < 4 * h * F) continue;
-          const PlanePoint a = map(s + h, t), b = map(s - h, t), cc = map(s, t + h), d = map(s, t - h);
+          const PlanePoint a = map(s + h, t), b = map(s - h, t), cc = map(s, t + h),
+                           d = map(s, t - h);
           // (gap, y) has the same |Jacobian| as (x, y) (x = sqrt(1-y^2) - gap) and keeps
           // its precision in thin regions, where x - xe is a small difference.
           using detail::right_gap;
-          const double xs = (right_gap(g, a) - right_gap(g, b)) / (2 * h), ys = (a.y - b.y) / (2 * h);
-          const double xt = (right_gap(g, cc) - right_gap(g, d)) / (2 * h), yt = (cc.y - d.y) / (2 * h);
+          const double xs = (right_gap(g, a) - right_gap(g, b)) / (2 * h),
+                       ys = (a.y - b.y) / (2 * h);
+          const double xt = (right_gap(g, cc) - right_gap(g, d)) / (2 * h),
+                       yt = (cc.y - d.y) / (2 * h);
           worst = std::fmax(worst, std::fabs(std::fabs(xs * yt - xt * ys) / F - 1));
         }
       EXPECT_LT(worst, 1e-5) << c.name << "/" << map_name(m);
@@ -167,19 +172,22 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
         return m == Map::parallel ? parallel_map(gg, s, t) : radial_map(gg, s, t);
       };
       for (double s : {0.0, 0.3, 0.7, 1.0}) {
-        EXPECT_LT(dist(g, map(g, s, 0.5 - 1e-12), g, map(g, s, 0.5 + 1e-12)), 1e-9 * size) << c.name;
+        EXPECT_LT(dist(g, map(g, s, 0.5 - 1e-12), g, map(g, s, 0.5 + 1e-12)), 1e-9 * size)
+            << c.name;
         if (g.config == Configuration::ellipse_lune && g.half_ellipse > 0) {
           // Both formulas at the switch area give the same point.
           int it = 0;
-          const PlanePoint p = m == Map::parallel ? detail::parallel_lower_band(g, s, g.parallel_switch, &it)
-                                                  : detail::radial_circle_sector(g, s, g.radial_switch, &it);
+          const PlanePoint p = m == Map::parallel
+                                   ? detail::parallel_lower_band(g, s, g.parallel_switch, &it)
+                                   : detail::radial_circle_sector(g, s, g.radial_switch, &it);
           // 1 - u at the switch without cancellation: F/2 - switch = (ax ay / 2)(v - sin v),
           // v = pi - 2 asin(yl/ay) = 2 asin(sqrt(ay^2 - yl^2) / ay)
           const double v = 2 * std::asin(std::sqrt(g.ay2_minus_yl2) / g.ay);
           const double u_comp = g.ax * g.ay * detail::x_minus_sin(v) / g.projected_solid_angle;
-          const PlanePoint q = m == Map::parallel
-                                   ? detail::parallel_ellipse_band(g, s, g.parallel_switch, u_comp, &it)
-                                   : detail::radial_ellipse_sector(g, s, g.radial_switch);
+          const PlanePoint q =
+              m == Map::parallel
+                  ? detail::parallel_ellipse_band(g, s, g.parallel_switch, u_comp, &it)
+                  : detail::radial_ellipse_sector(g, s, g.radial_switch);
           // tolerance: 1e-9 of the region, or 1e-12 of the map's slope in t there (a thin
           // ellipse makes the map steep: a t-ulp then moves the point by more than 1e-9)
           const double t = 0.5 + (m == Map::parallel ? g.parallel_switch : g.radial_switch) /
@@ -194,7 +202,8 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
   for (double alpha : {0.00465, 0.5, 1.4}) {
     for (double b0 : {alpha, 0.0}) {
       const double d = 1e-12 * alpha;
-      const CapGeometry lo = make_cap_geometry(alpha, b0 - d), hi = make_cap_geometry(alpha, b0 + d);
+      const CapGeometry lo = make_cap_geometry(alpha, b0 - d),
+                        hi = make_cap_geometry(alpha, b0 + d);
       for (Map m : kProjectedMaps)
         for (double s : {0.1, 0.5, 0.9})
           for (double t : {0.05, 0.3, 0.6, 0.95}) {
@@ -303,7 +312,8 @@ TEST(MapsRegression, AdversarialInputs) {
       {0x1.5798eap-27, -1e-30, Map::parallel, 0.5, 0.5},
       {0x1.19799812dea0fp-40, -0x1.ff90991d18f05p-42, Map::radial, 0.5, 0.5},
       {0x1.19799812dea0fp-40, -0x1.ff90991d18f05p-42, Map::parallel, 0.5, 0.5},
-      {0x1.30be0ded288ccp-8, 0x1.49f31c68da367p+0, Map::parallel, 0x1.fffffffffffffp-1, 0x1.fffffffffffffp-1},
+      {0x1.30be0ded288ccp-8, 0x1.49f31c68da367p+0, Map::parallel, 0x1.fffffffffffffp-1,
+       0x1.fffffffffffffp-1},
       {0x1.0c6f7a0b5ed8bp-20, 0x1.0c6f7a38680fcp-20, Map::radial, 1.0, 0.5},
       {0x1.a36e2eb1c432bp-14, -0x1.354147eae47e1p-17, Map::parallel, 0.5, 0x1.fffffffffffffp-1},
       {0x1p-1074, 0.0, Map::parallel, 0.5, 0.5},
@@ -311,7 +321,8 @@ TEST(MapsRegression, AdversarialInputs) {
   for (const D& d : cases) {
     const auto cap = ProjectedCap<double>::local(d.alpha, d.beta);
     const auto s = cap.sample(d.map, {d.s, d.t});
-    ASSERT_TRUE(std::isfinite(s.pdf) && s.pdf >= 0 && is_finite(s.direction)) << d.alpha << " " << d.beta;
+    ASSERT_TRUE(std::isfinite(s.pdf) && s.pdf >= 0 && is_finite(s.direction))
+        << d.alpha << " " << d.beta;
     if (cap.empty()) continue;
     EXPECT_LE(double(cap_excess(cap.geometry().beta, cap.geometry().alpha, s.local)),
               cap_tolerance<double>(cap.geometry().alpha, cap.geometry().beta));

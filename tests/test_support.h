@@ -64,8 +64,9 @@ Real cap_excess(double beta, double alpha, nusselt::Vec3<T> w) {
   return std::sqrt(dx * dx + y * y + dz * dz) - 2 * std::sin(Real(alpha) / 2);
 }
 
-// The tolerance on cap_excess: 32 ulps (a few ulps each of several rounded steps) of the components that carry the direction
-// (y and z, and x when the cap is away from the x axis; x is rebuilt from them near 1).
+// The tolerance on cap_excess: 32 ulps (a few ulps each of several rounded steps) of the components
+// that carry the direction (y and z, and x when the cap is away from the x axis; x is rebuilt from
+// them near 1).
 template <class T>
 double cap_tolerance(double alpha, double beta) {
   return 32 * eps<T>() * (2 * std::sin(alpha / 2) + std::fabs(std::sin(beta))) + 1e-300;

@@ -73,10 +73,13 @@ TYPED_TEST(Uniformity, ChiSquareInEveryConfiguration) {
       const Real F = reference::projected_solid_angle(alpha, beta);
       for (int k = 0; k < kRings; ++k)
         for (int j = 0; j < kSectors; ++j) {
-          const Real p0 = -kPiL + 2 * kPiL * j / kSectors, p1 = -kPiL + 2 * kPiL * (j + 1) / kSectors;
-          const Real prob = m == Map::cone ? Real(1) / (kRings * kSectors)
-                                           : reference::cell_projected_mass(alpha, beta, ring_edge(alpha, k),
-                                                                            ring_edge(alpha, k + 1), p0, p1) / F;
+          const Real p0 = -kPiL + 2 * kPiL * j / kSectors,
+                     p1 = -kPiL + 2 * kPiL * (j + 1) / kSectors;
+          const Real prob = m == Map::cone
+                                ? Real(1) / (kRings * kSectors)
+                                : reference::cell_projected_mass(alpha, beta, ring_edge(alpha, k),
+                                                                 ring_edge(alpha, k + 1), p0, p1) /
+                                      F;
           expected[k * kSectors + j] = double(prob * kSamples);
         }
       nusselt::Pcg32 rng(2018, uint64_t(m) * 100 + (&c - &cap_cases()[0]));
@@ -86,7 +89,8 @@ TYPED_TEST(Uniformity, ChiSquareInEveryConfiguration) {
         reference::cap_polar(beta, ds.local.x, ds.local.y, ds.local.z, &g, &p);
         int k = 0;
         while (k < kRings - 1 && g > ring_edge(alpha, k + 1)) ++k;
-        const int j = std::min(kSectors - 1, std::max(0, int(std::floor((p + kPiL) / (2 * kPiL) * kSectors))));
+        const int j = std::min(kSectors - 1,
+                               std::max(0, int(std::floor((p + kPiL) / (2 * kPiL) * kSectors))));
         observed[k * kSectors + j] += 1;
       }
       const ChiSquare r = chi_square(observed, expected);
@@ -105,7 +109,8 @@ TYPED_TEST(Uniformity, InsidePolicyIsCosineWeighted) {
     // cells in (theta, phi): mass of cos over the cell / pi = (sin^2 t1 - sin^2 t0) dphi / (2 pi)
     std::vector<double> expected(kRings * kSectors), observed(kRings * kSectors, 0);
     for (int k = 0; k < kRings; ++k)
-      for (int j = 0; j < kSectors; ++j) expected[k * kSectors + j] = double(kSamples) / (kRings * kSectors);
+      for (int j = 0; j < kSectors; ++j)
+        expected[k * kSectors + j] = double(kSamples) / (kRings * kSectors);
     nusselt::Pcg32 rng(5, uint64_t(m));
     for (int i = 0; i < kSamples; ++i) {
       const auto ds = cap.sample(m, {T(rng.next_double()), T(rng.next_double())});
@@ -131,9 +136,10 @@ TEST(Uniformity, DetectsAWrongDensity) {
   for (int k = 0; k < kRings; ++k)
     for (int j = 0; j < kSectors; ++j) {
       const Real p0 = -kPiL + 2 * kPiL * j / kSectors, p1 = p0 + 2 * kPiL / kSectors;
-      expected[k * kSectors + j] = double(reference::cell_projected_mass(alpha, beta, ring_edge(alpha, k),
-                                                                         ring_edge(alpha, k + 1), p0, p1) /
-                                          F * kSamples);
+      expected[k * kSectors + j] =
+          double(reference::cell_projected_mass(alpha, beta, ring_edge(alpha, k),
+                                                ring_edge(alpha, k + 1), p0, p1) /
+                 F * kSamples);
     }
   nusselt::Pcg32 rng(1);
   for (int i = 0; i < kSamples; ++i) {
@@ -144,7 +150,8 @@ TEST(Uniformity, DetectsAWrongDensity) {
     reference::cap_polar(beta, ds.local.x, ds.local.y, ds.local.z, &g, &p);
     int k = 0;
     while (k < kRings - 1 && g > ring_edge(alpha, k + 1)) ++k;
-    const int j = std::min(kSectors - 1, std::max(0, int(std::floor((p + kPiL) / (2 * kPiL) * kSectors))));
+    const int j =
+        std::min(kSectors - 1, std::max(0, int(std::floor((p + kPiL) / (2 * kPiL) * kSectors))));
     observed[k * kSectors + j] += 1;
   }
   EXPECT_LT(chi_square(observed, expected).p_value, 1e-6);

@@ -73,7 +73,8 @@ TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
   const double alpha = 0.00465;
   for (double beta : {-0.003, 0.0, 0.002, 0.3, 1.2}) {
     // n = z, light in the x-z plane at elevation beta
-    const auto w = ProjectedCap<T>::distant({T(std::cos(beta)), 0, T(std::sin(beta))}, T(alpha), {0, 0, 1});
+    const auto w =
+        ProjectedCap<T>::distant({T(std::cos(beta)), 0, T(std::sin(beta))}, T(alpha), {0, 0, 1});
     const auto l = ProjectedCap<T>::local(T(alpha), T(beta));
     ASSERT_EQ(w.configuration(), l.configuration());
     EXPECT_NEAR(double(w.projected_solid_angle()), double(l.projected_solid_angle()),
@@ -81,21 +82,31 @@ TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
   }
 }
 
-REGISTER_TYPED_TEST_SUITE_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon, DistantLightMatchesLocal);
+REGISTER_TYPED_TEST_SUITE_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon,
+                            DistantLightMatchesLocal);
 using Types = ::testing::Types<float, double>;
 INSTANTIATE_TYPED_TEST_SUITE_P(FloatDouble, WorldTyped, Types);
 
 TEST(World, RejectsBadInputWithAStatus) {
   const double nan = std::nan("");
-  EXPECT_EQ(ProjectedCap<double>::sphere({nan, 0, 0}, 1, {0, 0, 0}, {0, 0, 1}).status(), Status::not_finite);
-  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 0, {0, 0, 0}, {0, 0, 1}).status(), Status::nonpositive_radius);
-  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, -1, {0, 0, 0}, {0, 0, 1}).status(), Status::nonpositive_radius);
-  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, 0, 0}).status(), Status::degenerate_normal);
-  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, nan, 1}).status(), Status::not_finite);
-  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 0}, 0.1f, {0, 0, 1}).status(), Status::degenerate_direction);
-  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 0.0f, {0, 0, 1}).status(), Status::nonpositive_radius);
-  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 2.0f, {0, 0, 1}).status(), Status::alpha_out_of_range);
-  EXPECT_EQ(ProjectedCap<double>::distant({0, 0, 1}, INFINITY, {0, 0, 1}).status(), Status::not_finite);
+  EXPECT_EQ(ProjectedCap<double>::sphere({nan, 0, 0}, 1, {0, 0, 0}, {0, 0, 1}).status(),
+            Status::not_finite);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 0, {0, 0, 0}, {0, 0, 1}).status(),
+            Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, -1, {0, 0, 0}, {0, 0, 1}).status(),
+            Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, 0, 0}).status(),
+            Status::degenerate_normal);
+  EXPECT_EQ(ProjectedCap<double>::sphere({0, 0, 5}, 1, {0, 0, 0}, {0, nan, 1}).status(),
+            Status::not_finite);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 0}, 0.1f, {0, 0, 1}).status(),
+            Status::degenerate_direction);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 0.0f, {0, 0, 1}).status(),
+            Status::nonpositive_radius);
+  EXPECT_EQ(ProjectedCap<float>::distant({0, 0, 1}, 2.0f, {0, 0, 1}).status(),
+            Status::alpha_out_of_range);
+  EXPECT_EQ(ProjectedCap<double>::distant({0, 0, 1}, INFINITY, {0, 0, 1}).status(),
+            Status::not_finite);
   // every refused set-up samples nothing and never returns NaN
   const auto bad = ProjectedCap<double>::sphere({0, 0, 5}, -1, {0, 0, 0}, {0, 0, 1});
   EXPECT_TRUE(bad.empty());

@@ -13,8 +13,8 @@ int print_cap(double alpha, double beta) {
   const auto cap = nusselt::ProjectedCap<T>::local(T(alpha), T(beta));
   if (!cap.valid()) throw nusselt::cli::UsageError(nusselt::status_message(cap.status()));
   const nusselt::CapGeometry& g = cap.geometry();
-  const bool partial = g.config == nusselt::Configuration::ellipse_lune ||
-                       g.config == nusselt::Configuration::lune;
+  const bool partial =
+      g.config == nusselt::Configuration::ellipse_lune || g.config == nusselt::Configuration::lune;
   std::printf("{\"alpha\": %.17g, \"beta\": %.17g, \"type\": \"%s\", \"configuration\": \"%s\", "
               "\"projected_solid_angle\": %.17g, \"solid_angle\": %.17g, \"xe\": %.17g, "
               "\"ax\": %.17g, \"ay\": %.17g, \"xl\": %.17g, \"yl\": %.17g}\n",
@@ -34,7 +34,8 @@ int cmd_cap(int argc, char** argv) {
   double alpha = 0, beta = 0;
   std::string type = "double";
   app.add_option("--alpha", alpha, "cap half-angle in radians, [0, pi/2]")->required();
-  app.add_option("--beta", beta, "elevation of the cap centre in radians, [-pi/2, pi/2]")->required();
+  app.add_option("--beta", beta, "elevation of the cap centre in radians, [-pi/2, pi/2]")
+      ->required();
   app.add_option("--type", type, "float | double")->check(CLI::IsMember({"float", "double"}));
   return nusselt::cli::run(app, argc, argv, [&] {
     return type == "float" ? print_cap<float>(alpha, beta) : print_cap<double>(alpha, beta);

@@ -27,10 +27,14 @@ struct SampleArgs {
 };
 
 bool parse_map(const std::string& s, Map* m) {
-  if (s == "parallel") *m = Map::parallel;
-  else if (s == "radial") *m = Map::radial;
-  else if (s == "cone") *m = Map::cone;
-  else return false;
+  if (s == "parallel")
+    *m = Map::parallel;
+  else if (s == "radial")
+    *m = Map::radial;
+  else if (s == "cone")
+    *m = Map::cone;
+  else
+    return false;
   return true;
 }
 
@@ -89,8 +93,8 @@ int run(const SampleArgs& a) {
       const Vec2<T> u{T(p.x), T(p.y)};
       const DirectionSample<T> ds = cap.sample(map, u);
       const Vec3<T> w = world ? ds.direction : ds.local;
-      table.values.insert(table.values.end(), {double(u.x), double(u.y), double(w.x),
-                                               double(w.y), double(w.z), double(ds.pdf)});
+      table.values.insert(table.values.end(), {double(u.x), double(u.y), double(w.x), double(w.y),
+                                               double(w.z), double(ds.pdf)});
       if (a.inverse) {
         const Vec2<T> v = cap.invert(map, ds.direction);
         table.values.insert(table.values.end(), {double(v.x), double(v.y)});

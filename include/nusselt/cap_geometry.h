@@ -21,12 +21,18 @@ enum class Configuration : unsigned char {
 
 NUSSELT_HOST_DEVICE inline const char* configuration_name(Configuration c) {
   switch (c) {
-  case Configuration::invalid: return "invalid";
-  case Configuration::invisible: return "invisible";
-  case Configuration::ellipse: return "ellipse";
-  case Configuration::ellipse_lune: return "ellipse_lune";
-  case Configuration::lune: return "lune";
-  case Configuration::inside: return "inside";
+  case Configuration::invalid:
+    return "invalid";
+  case Configuration::invisible:
+    return "invisible";
+  case Configuration::ellipse:
+    return "ellipse";
+  case Configuration::ellipse_lune:
+    return "ellipse_lune";
+  case Configuration::lune:
+    return "lune";
+  case Configuration::inside:
+    return "inside";
   }
   return "invalid";
 }
@@ -44,13 +50,20 @@ enum class Status : unsigned char {
 
 NUSSELT_HOST_DEVICE inline const char* status_message(Status s) {
   switch (s) {
-  case Status::ok: return "ok";
-  case Status::not_finite: return "input is NaN or infinite";
-  case Status::alpha_out_of_range: return "alpha (cap half-angle) must be in [0, pi/2]";
-  case Status::beta_out_of_range: return "beta (elevation of the cap centre) must be in [-pi/2, pi/2]";
-  case Status::nonpositive_radius: return "radius must be positive";
-  case Status::degenerate_normal: return "normal has zero length";
-  case Status::degenerate_direction: return "light direction has zero length";
+  case Status::ok:
+    return "ok";
+  case Status::not_finite:
+    return "input is NaN or infinite";
+  case Status::alpha_out_of_range:
+    return "alpha (cap half-angle) must be in [0, pi/2]";
+  case Status::beta_out_of_range:
+    return "beta (elevation of the cap centre) must be in [-pi/2, pi/2]";
+  case Status::nonpositive_radius:
+    return "radius must be positive";
+  case Status::degenerate_normal:
+    return "normal has zero length";
+  case Status::degenerate_direction:
+    return "light direction has zero length";
   }
   return "unknown error";
 }
@@ -61,27 +74,27 @@ struct CapGeometry {
   Configuration config = Configuration::invalid;
   double alpha = 0, beta = 0;
   double sin_alpha = 0, cos_alpha = 1, sin_beta = 0, cos_beta = 1, abs_sin_beta = 0;
-  double one_minus_cos_alpha = 0; // 2 sin^2(alpha/2)
-  double xe = 0;                  // ellipse centre x = cos(alpha) cos(beta)
-  double eps = 1;                 // 1 - xe
-  double one_minus_xe2 = 0;       // 1 - xe^2
-  double ax = 0, ay = 0;          // semi-axes
-  double kappa = 0;               // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
-  double cos2_alpha = 1;          // 1 - ay^2
-  double ay2_minus_ax = 0;        // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
+  double one_minus_cos_alpha = 0;      // 2 sin^2(alpha/2)
+  double xe = 0;                       // ellipse centre x = cos(alpha) cos(beta)
+  double eps = 1;                      // 1 - xe
+  double one_minus_xe2 = 0;            // 1 - xe^2
+  double ax = 0, ay = 0;               // semi-axes
+  double kappa = 0;                    // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
+  double cos2_alpha = 1;               // 1 - ay^2
+  double ay2_minus_ax = 0;             // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
   double sin_alpha_minus_abs_beta = 0; // sin(alpha - |beta|)
-  double cos_alpha_minus_cos_beta = 0;  // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
-  double xl = 0, yl = 0;          // tangency point of ellipse and unit circle
-  double ay2_minus_yl2 = 0;       // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
-  double dxl = 0;                 // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
-  double phi_l = 0;               // its polar angle about the ellipse centre
-  double psi_l = 0;               // its polar angle about the origin
-  double half_ellipse = 0;        // E: half the (visible) ellipse area
-  double half_lune = 0;           // L: half the lune area
-  double parallel_switch = 0;     // ellipse+lune: area of the band 0 <= y <= yl (upper half)
-  double radial_switch = 0;       // ellipse+lune: sector area up to phi_l
-  double projected_solid_angle = 0; // F = 2 (E + L)
-  double solid_angle = 0;           // 2 pi (1 - cos alpha)
+  double cos_alpha_minus_cos_beta = 0; // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
+  double xl = 0, yl = 0;               // tangency point of ellipse and unit circle
+  double ay2_minus_yl2 = 0;            // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
+  double dxl = 0;                      // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
+  double phi_l = 0;                    // its polar angle about the ellipse centre
+  double psi_l = 0;                    // its polar angle about the origin
+  double half_ellipse = 0;             // E: half the (visible) ellipse area
+  double half_lune = 0;                // L: half the lune area
+  double parallel_switch = 0;          // ellipse+lune: area of the band 0 <= y <= yl (upper half)
+  double radial_switch = 0;            // ellipse+lune: sector area up to phi_l
+  double projected_solid_angle = 0;    // F = 2 (E + L)
+  double solid_angle = 0;              // 2 pi (1 - cos alpha)
 
   NUSSELT_HOST_DEVICE bool visible() const {
     return config != Configuration::invalid && config != Configuration::invisible;

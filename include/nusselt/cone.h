@@ -11,7 +11,7 @@ namespace nusselt {
 // u in [0,1)^2 -> direction in the cone of half-angle alpha about +z, given
 // one_minus_cos = 1 - cos(alpha) = 2 sin^2(alpha/2) (exact for tiny cones).
 NUSSELT_HOST_DEVICE inline Vec3<double> sample_uniform_cone(double u0, double u1,
-                                                           double one_minus_cos) {
+                                                            double one_minus_cos) {
   const double h = u0 * one_minus_cos;                   // 1 - cos(gamma)
   const double sin_g = ::sqrt(::fmax(0.0, h * (2 - h))); // sin(gamma) from 1 - cos
   const double phi = kTwoPi * u1;

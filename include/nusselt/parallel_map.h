@@ -23,9 +23,8 @@ NUSSELT_HOST_DEVICE inline BandAngle solve_ellipse_band(double c, double c_comp)
     // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2]. Guess from w + sin w ~ 2w - w^3/6.
     const double w0 = c / 2 + c * c * c / 96;
     const Solve r = solve_increasing(
-        [c](double w, double* d) {
+        [](double w, double* d) {
           *d = 1 + ::cos(w);
-          (void)c;
           return w + ::sin(w);
         },
         c, 0.0, kHalfPi, w0);
@@ -41,10 +40,6 @@ NUSSELT_HOST_DEVICE inline BandAngle solve_ellipse_band(double c, double c_comp)
       m, 0.0, kHalfPi, ::cbrt(6 * m));
   return {::cos(r.x / 2), ::sin(r.x / 2), r.iterations}; // phi = (pi - v)/2
 }
-
-} // namespace detail
-
-namespace detail {
 
 // Upper band of the ellipse, where the sweep area is 2 ApE(y) + L and the chord spans the
 // whole ellipse: the ellipse case, the inside case, and ellipse+lune above y = yl.
@@ -126,14 +121,19 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_map(const CapGeometry& g, double 
   PlanePoint p{0, 0, 0};
   switch (g.config) {
   case Configuration::ellipse:
-  case Configuration::inside: p = parallel_ellipse_band(g, s, area, u_comp, &it); break;
+  case Configuration::inside:
+    p = parallel_ellipse_band(g, s, area, u_comp, &it);
+    break;
   case Configuration::ellipse_lune:
     p = area > g.parallel_switch && g.half_ellipse > 0
             ? parallel_ellipse_band(g, s, area, u_comp, &it)
             : parallel_lower_band(g, s, area, &it);
     break;
-  case Configuration::lune: p = parallel_lune(g, s, area, u_comp, &it); break;
-  default: break;
+  case Configuration::lune:
+    p = parallel_lune(g, s, area, u_comp, &it);
+    break;
+  default:
+    break;
   }
   if (iterations) *iterations = it;
   if (t < 0.5) p.y = -p.y;

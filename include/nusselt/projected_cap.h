@@ -123,7 +123,8 @@ public:
 
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
   // pdf 0. Projected maps: pdf = cos(theta) / F, so Le f cos / pdf = Le f F.
-  NUSSELT_HOST_DEVICE DirectionSample<T> sample(Map map, Vec2<T> u, int* iterations = nullptr) const {
+  NUSSELT_HOST_DEVICE DirectionSample<T> sample(Map map, Vec2<T> u,
+                                                int* iterations = nullptr) const {
     Vec3<double> w{0, 0, 1};
     double pdf = 0;
     if (iterations) *iterations = 0;
@@ -224,10 +225,12 @@ private:
 
   // Cone frame about the cap centre c = (cos b, 0, sin b): e1 = y, e2 = (-sin b, 0, cos b).
   NUSSELT_HOST_DEVICE Vec3<double> cone_to_local(Vec3<double> v) const {
-    return {v.z * geo_.cos_beta - v.y * geo_.sin_beta, v.x, v.z * geo_.sin_beta + v.y * geo_.cos_beta};
+    return {v.z * geo_.cos_beta - v.y * geo_.sin_beta, v.x,
+            v.z * geo_.sin_beta + v.y * geo_.cos_beta};
   }
   NUSSELT_HOST_DEVICE Vec3<double> local_to_cone(Vec3<double> w) const {
-    return {w.y, w.z * geo_.cos_beta - w.x * geo_.sin_beta, w.x * geo_.cos_beta + w.z * geo_.sin_beta};
+    return {w.y, w.z * geo_.cos_beta - w.x * geo_.sin_beta,
+            w.x * geo_.cos_beta + w.z * geo_.sin_beta};
   }
 
   CapGeometry geo_{};

@@ -30,7 +30,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
   const double tp = 2 * (area - g.half_lune) / (g.ax * g.ay);
   const double rs = ::sqrt(s);
   const double ex = g.ax * ::cos(tp), ey = g.ay * ::sin(tp); // the ellipse point
-  const double re = ::sqrt(ex * ex + ey * ey), r = rs * re;   // (no underflow for tiny s)
+  const double re = ::sqrt(ex * ex + ey * ey), r = rs * re;  // (no underflow for tiny s)
   const double dx = rs * ex, y = rs * ey;
   if (!(re > 0)) return {dx, y, g.one_minus_xe2};
   const double ct = ex / re;
@@ -77,7 +77,8 @@ NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) 
   l.rb = circle_radius(g, -l.cos_t);
   l.re = ellipse_radius(g, l.sin_t, l.cos_t);
   // sin, cos of theta' (tan theta' = |sin beta| tan theta), without dividing by ax
-  const double q = 1 / ::sqrt(l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t);
+  const double q =
+      1 / ::sqrt(l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t);
   const double sp = g.abs_sin_beta * l.sin_t * q, cp = l.cos_t * q;
   const double ze = rim_height(g, sp * sp / (1 + cp));
   l.width2 = ze * ze / (l.re + l.rb) * (l.rc + l.re);
@@ -92,8 +93,8 @@ NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) 
 // At theta = phi_l it is exactly L, the area the parallel map uses.
 NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const LuneRay& l) {
   const double ye = l.re * l.sin_t;
-  const double we = ellipse_circle_gap(g, ye);     // Q_e to the circle, horizontally
-  const double dr = l.width2 / (l.rc + l.re);        // r_c - r_e
+  const double we = ellipse_circle_gap(g, ye);            // Q_e to the circle, horizontally
+  const double dr = l.width2 / (l.rc + l.re);             // r_c - r_e
   const double cx = dr * l.cos_t - we, cy = dr * l.sin_t; // chord C_e -> Q_c
   const double chord = ::sqrt(cx * cx + cy * cy);
   return lune_sweep_area(g, ye) + we * cy / 2 + x_minus_sin(2 * ::asin(::fmin(1.0, chord / 2))) / 2;
@@ -129,13 +130,18 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s,
   PlanePoint p{0, 0, 0};
   switch (g.config) {
   case Configuration::ellipse:
-  case Configuration::inside: p = radial_ellipse_sector(g, s, area); break;
+  case Configuration::inside:
+    p = radial_ellipse_sector(g, s, area);
+    break;
   case Configuration::ellipse_lune:
     p = area > g.radial_switch && g.half_ellipse > 0 ? radial_ellipse_sector(g, s, area)
                                                      : radial_circle_sector(g, s, area, &it);
     break;
-  case Configuration::lune: p = radial_lune(g, s, area, u_comp, &it); break;
-  default: break;
+  case Configuration::lune:
+    p = radial_lune(g, s, area, u_comp, &it);
+    break;
+  default:
+    break;
   }
   if (iterations) *iterations = it;
   if (t < 0.5) p.y = -p.y;
@@ -148,9 +154,9 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
   const double y = ::fabs(p.y);
   double area = 0, s = 0;
   const double theta = ::atan2(y, p.dx);
-  const bool sector = g.config == Configuration::ellipse || g.config == Configuration::inside ||
-                      (g.config == Configuration::ellipse_lune && theta > g.phi_l &&
-                       g.half_ellipse > 0);
+  const bool sector =
+      g.config == Configuration::ellipse || g.config == Configuration::inside ||
+      (g.config == Configuration::ellipse_lune && theta > g.phi_l && g.half_ellipse > 0);
   if (sector) {
     const double ex = p.dx / g.ax, ey = y / g.ay;
     area = g.half_lune + g.ax * g.ay / 2 * ::atan2(ey, ex);

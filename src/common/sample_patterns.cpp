@@ -7,18 +7,25 @@
 namespace nusselt {
 
 bool parse_pattern(const std::string& name, Pattern* out) {
-  if (name == "independent") *out = Pattern::independent;
-  else if (name == "stratified") *out = Pattern::stratified;
-  else if (name == "sobol") *out = Pattern::sobol;
-  else return false;
+  if (name == "independent")
+    *out = Pattern::independent;
+  else if (name == "stratified")
+    *out = Pattern::stratified;
+  else if (name == "sobol")
+    *out = Pattern::sobol;
+  else
+    return false;
   return true;
 }
 
 const char* pattern_name(Pattern p) {
   switch (p) {
-  case Pattern::independent: return "independent";
-  case Pattern::stratified: return "stratified";
-  case Pattern::sobol: return "sobol";
+  case Pattern::independent:
+    return "independent";
+  case Pattern::stratified:
+    return "stratified";
+  case Pattern::sobol:
+    return "sobol";
   }
   return "?";
 }
@@ -58,7 +65,9 @@ uint32_t owen_scramble(uint32_t x, uint32_t seed) {
   return reverse_bits(lk_permutation(reverse_bits(x), seed));
 }
 
-double to_unit(uint32_t x) { return std::fmin(double(x) * 0x1.0p-32, 0x1.fffffffffffffp-1); }
+double to_unit(uint32_t x) {
+  return std::fmin(double(x) * 0x1.0p-32, 0x1.fffffffffffffp-1);
+}
 
 } // namespace
 

@@ -1,8 +1,8 @@
 // The `nusselt sample` / `nusselt cap` contract, tested through the real executable.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -104,7 +104,8 @@ TEST(Cli, WorldSpaceModes) {
   CliRun r = run_cli("sample --sphere 0,0,3,1 --point 0,0,0 --normal 0,0,1 --map cone --count 4");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(parse_csv(r.out)[0], (std::vector<std::string>{"s", "t", "wx", "wy", "wz", "pdf"}));
-  r = run_cli("sample --sun 1,0,0.1,0.00465 --normal 0,0,1 --map radial --count 4 --pattern stratified");
+  r = run_cli(
+      "sample --sun 1,0,0.1,0.00465 --normal 0,0,1 --map radial --count 4 --pattern stratified");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(parse_csv(r.out).size(), 5u);
 }

@@ -8,7 +8,9 @@
 namespace nusselt {
 namespace detail {
 
-NUSSELT_HOST_DEVICE constexpr double sqr(double x) { return x * x; }
+NUSSELT_HOST_DEVICE constexpr double sqr(double x) {
+  return x * x;
+}
 
 // 1 - cos(x) = 2 sin^2(x/2), exact for tiny x (pbrt's small-angle trap).
 NUSSELT_HOST_DEVICE inline double one_minus_cos(double x) {
@@ -60,9 +62,9 @@ NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, do
   const double v = ::fmin(1.0, y / a);
   if (v > 0.5 && one_minus_a2 > 0.25) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
   if (v > 0.5) {
-    // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 - a^2):
-    // a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 = (1-a^2)(1+a+a^2)/(1+a),
-    // asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
+    // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 -
+    // a^2): a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 =
+    // (1-a^2)(1+a+a^2)/(1+a), asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
     const double e = one_minus_a2, a2 = a * a;
     // c_y = sqrt(1 - a^2 v^2) = sqrt(c_v^2 + v^2 (1 - a^2)): consistent with c_v even when a
     // rounds to 1 while 1 - a^2 does not.
@@ -126,7 +128,8 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, d
       hi = x;
     double xn = x - r / d;
     // Converged: the Newton step is below 8 ulp (the result is then at rounding level).
-    if (::fabs(xn - x) <= 8 * 2.220446049250313e-16 * ::fabs(x)) return {::fmin(hi, ::fmax(lo, xn)), i};
+    if (::fabs(xn - x) <= 8 * 2.220446049250313e-16 * ::fabs(x))
+      return {::fmin(hi, ::fmax(lo, xn)), i};
     if (!(xn > lo && xn < hi)) xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
     if (!(hi - lo > 8 * 2.220446049250313e-16 * ::fabs(xn))) return {xn, i}; // bracket closed
     x = xn;
