@@ -156,7 +156,10 @@ NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, doubl
   const bool whole = g.config == Configuration::ellipse || g.config == Configuration::inside;
   const double num = whole ? g.cos_alpha_minus_cos_beta + g.cos_beta * y * y / (1 + c)
                            : g.cos_beta * ::fabs(yl2_minus_y2) / (c + g.xl);
-  return num > 0 ? num * num / (to_circle + half) : 0; // touching: both may vanish
+  // gap = (c - xe - x_ell) = num^2 / (c - xe + x_ell) <= c - xe + x_ell; where the ellipse
+  // touches the circle (the top of a hemispherical cap) both may round to 0
+  const double den = to_circle + half;
+  return num > 0 && den > 0 ? ::fmin(num * num / den, den) : 0;
 }
 
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
@@ -227,69 +230,56 @@ NUSSELT_HOST_DEVICE inline double ellipse_sector_area(const CapGeometry& g, doub
 
 } // namespace detail
 
-// Set-up from the local angles: alpha = cap half-angle, beta = elevation of the cap centre
-// above the tangent plane. Invalid input gives Configuration::invalid and a Status.
-NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double beta,
-                                                         Status* status = nullptr) {
-  using namespace detail;
-  CapGeometry g;
-  Status st = Status::ok;
-  // float(pi/2) lies 4.4e-8 above pi/2: angles within 1e-7 of +-pi/2 are taken as +-pi/2.
-  const double limit = kHalfPi + 1e-7;
-  if (!is_finite(alpha) || !is_finite(beta))
-    st = Status::not_finite;
-  else if (!(alpha >= 0 && alpha <= limit))
-    st = Status::alpha_out_of_range;
-  else if (!(beta >= -limit && beta <= limit))
-    st = Status::beta_out_of_range;
-  if (status) *status = st;
-  if (st != Status::ok) return g;
-  alpha = ::fmin(alpha, kHalfPi);
-  beta = ::fmax(-kHalfPi, ::fmin(beta, kHalfPi));
+namespace detail {
 
+// The set-up proper, from valid angles and their sines and cosines (world-space set-ups
+// know these without calling sin and cos again). Only what the configuration needs is
+// computed: the half-angle sines h = sin((alpha - |beta|)/2), hp = sin((alpha + |beta|)/2)
+// carry every difference of nearly equal angles.
+NUSSELT_HOST_DEVICE inline CapGeometry build_cap_geometry(double alpha, double beta, double sa,
+                                                          double ca, double sb, double cb) {
+  CapGeometry g;
   g.alpha = alpha;
   g.beta = beta;
-  g.sin_alpha = ::sin(alpha);
-  g.cos_alpha = ::cos(alpha);
-  g.sin_beta = ::sin(beta);
-  g.cos_beta = ::cos(beta);
-  g.abs_sin_beta = ::fabs(g.sin_beta);
-  g.one_minus_cos_alpha = one_minus_cos(alpha);
+  g.sin_alpha = sa;
+  g.cos_alpha = ca;
+  g.sin_beta = sb;
+  g.cos_beta = cb;
+  g.abs_sin_beta = ::fabs(sb);
+  g.one_minus_cos_alpha = sa * sa / (1 + ca); // 2 sin^2(alpha/2), ca >= 0
   g.solid_angle = kTwoPi * g.one_minus_cos_alpha;
   if (alpha == 0 || beta <= -alpha) {
     g.config = Configuration::invisible;
     return g;
   }
-  g.xe = g.cos_alpha * g.cos_beta;
-  g.eps = g.one_minus_cos_alpha + g.cos_alpha * one_minus_cos(beta);
+  g.xe = ca * cb;
+  g.eps = g.one_minus_cos_alpha + ca * (sb * sb / (1 + cb)); // (1 - cos a) + cos a (1 - cos b)
   g.one_minus_xe2 = g.eps * (2 - g.eps);
-  g.ax = g.sin_alpha * g.abs_sin_beta;
-  g.ay = g.sin_alpha;
-  g.kappa = one_minus_cos(alpha - ::fabs(beta));
-  g.cos2_alpha = g.cos_alpha * g.cos_alpha;
-  // alpha + |beta| may approach pi, where sin and cos of the rounded sum lose digits: take
-  // sines of sums from products of the (exactly rounded) sines and cosines instead.
+  g.ax = sa * g.abs_sin_beta;
+  g.ay = sa;
+  g.cos2_alpha = ca * ca;
   const double ab = ::fabs(beta);
-  g.sin_alpha_minus_abs_beta = ::sin(alpha - ab); // alpha - |beta| in [0, pi/2]: exact
-  const double sin_alpha_plus_abs_beta = g.sin_alpha * g.cos_beta + g.cos_alpha * g.abs_sin_beta;
-  // sin(a) - |sin(b)| = (cos b - cos a)(cos b + cos a)/(sin a + |sin b|),
-  // cos b - cos a = 2 sin((a + |b|)/2) sin((a - |b|)/2)
-  g.ay2_minus_ax = g.sin_alpha * 2 * ::sin((alpha + ab) / 2) * ::sin((alpha - ab) / 2) *
-                   (g.cos_beta + g.cos_alpha) / (g.sin_alpha + g.abs_sin_beta);
+  const double h = ::sin((alpha - ab) / 2), hp = ::sin((alpha + ab) / 2);
+  g.sin_alpha_minus_abs_beta = ::sin(alpha - ab); // alpha - |beta| is exact when small
   if (beta >= alpha) {
     g.config = Configuration::ellipse;
-    g.cos_alpha_minus_cos_beta = 2 * ::sin((alpha + beta) / 2) * ::sin((beta - alpha) / 2);
+    g.cos_alpha_minus_cos_beta = -2 * hp * h; // 2 sin((a+b)/2) sin((b-a)/2) >= 0
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.projected_solid_angle = 2 * g.half_ellipse;
     return g;
   }
   // Partial visibility: the ellipse touches the unit circle at (xl, +-yl).
   g.config = beta >= 0 ? Configuration::ellipse_lune : Configuration::lune;
-  g.xl = g.cos_alpha / g.cos_beta;
+  g.kappa = 2 * h * h; // 1 - cos(alpha - |beta|)
+  // sin(a) - |sin(b)| = (cos b - cos a)(cos b + cos a)/(sin a + |sin b|), cos b - cos a = 2 hp h
+  g.ay2_minus_ax = sa * 2 * hp * h * (cb + ca) / (sa + g.abs_sin_beta);
+  // alpha + |beta| may approach pi, where the sine of the rounded sum loses digits
+  const double sin_alpha_plus_abs_beta = sa * cb + ca * g.abs_sin_beta;
+  g.xl = ca / cb;
   // yl = sqrt(sin(alpha - beta) sin(alpha + beta)) / cos(beta)
-  g.yl = ::fmin(g.ay, ::sqrt(g.sin_alpha_minus_abs_beta * sin_alpha_plus_abs_beta) / g.cos_beta);
-  g.ay2_minus_yl2 = sqr(g.sin_beta * g.cos_alpha / g.cos_beta);
-  g.dxl = g.cos_alpha * g.sin_beta * g.sin_beta / g.cos_beta;
+  g.yl = ::fmin(g.ay, ::sqrt(g.sin_alpha_minus_abs_beta * sin_alpha_plus_abs_beta) / cb);
+  g.ay2_minus_yl2 = sqr(sb * ca / cb);
+  g.dxl = ca * sb * sb / cb;
   g.phi_l = ::atan2(g.yl, g.dxl);
   g.psi_l = ::atan2(g.yl, g.xl);
   g.half_lune = lune_sweep_area(g, g.yl);
@@ -300,6 +290,31 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
   return g;
+}
+
+// Checks the angles: finite, alpha in [0, pi/2], beta in [-pi/2, pi/2]. float(pi/2) lies
+// 4.4e-8 above pi/2: angles within 1e-7 of +-pi/2 are taken as +-pi/2.
+NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
+  const double limit = kHalfPi + 1e-7;
+  if (!is_finite(*alpha) || !is_finite(*beta)) return Status::not_finite;
+  if (!(*alpha >= 0 && *alpha <= limit)) return Status::alpha_out_of_range;
+  if (!(*beta >= -limit && *beta <= limit)) return Status::beta_out_of_range;
+  *alpha = ::fmin(*alpha, kHalfPi);
+  *beta = ::fmax(-kHalfPi, ::fmin(*beta, kHalfPi));
+  return Status::ok;
+}
+
+} // namespace detail
+
+// Set-up from the local angles: alpha = cap half-angle, beta = elevation of the cap centre
+// above the tangent plane. Invalid input gives Configuration::invalid and a Status.
+NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double beta,
+                                                         Status* status = nullptr) {
+  const Status st = detail::check_angles(&alpha, &beta);
+  if (status) *status = st;
+  if (st != Status::ok) return CapGeometry{};
+  return detail::build_cap_geometry(alpha, beta, ::sin(alpha), ::cos(alpha), ::sin(beta),
+                                    ::cos(beta));
 }
 
 // The policy for a point inside (or on) the sphere: every direction sees the light, so the

@@ -90,9 +90,9 @@ public:
       c.frame_.y = cross(c.frame_.z, c.frame_.x);
       return c;
     }
-    // alpha = asin(r/d) via atan2, exact near pi/2: cos(alpha) d = sqrt((d - r)(d + r)).
-    const double alpha = ::atan2(r, ::sqrt((d - r) * (d + r)));
-    c.set_direction(detail::normalized(v), alpha);
+    // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
+    const double cad = ::sqrt((d - r) * (d + r));
+    c.set_direction(detail::normalized(v), ::atan2(r, cad), r / d, cad / d);
     return c;
   }
 
@@ -107,7 +107,7 @@ public:
     const Vec3<double> ud = detail::normalized(dd);
     if (!(length(ud) > 0.5)) return c.fail(Status::degenerate_direction);
     if (!c.set_normal(n)) return c;
-    c.set_direction(ud, a);
+    c.set_direction(ud, a, ::sin(a), ::cos(a));
     return c;
   }
 
@@ -198,16 +198,22 @@ private:
     return true;
   }
 
-  // Unit direction c to the cap centre: builds x, y and the local geometry.
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha) {
-    const double sb = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
-    const Vec3<double> proj = c - sb * frame_.z;
-    const double cb = length(proj);
-    frame_.x = cb > 1e-300 ? (1 / cb) * proj : detail::any_orthonormal(frame_.z);
+  // Unit direction c to the cap centre: builds x, y and the local geometry, given alpha
+  // with its sine and cosine.
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha, double sa, double ca) {
+    const double sb0 = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
+    const Vec3<double> proj = c - sb0 * frame_.z;
+    const double cb0 = length(proj);
+    frame_.x = cb0 > 1e-300 ? (1 / cb0) * proj : detail::any_orthonormal(frame_.z);
     // a second Gram-Schmidt pass: proj loses orthogonality when c is nearly along n
     frame_.x = detail::normalized(frame_.x - dot(frame_.x, frame_.z) * frame_.z);
     frame_.y = cross(frame_.z, frame_.x);
-    geo_ = make_cap_geometry(alpha, ::atan2(sb, cb), &status_);
+    // beta from (sin, cos) normalised to the unit circle; sin, cos reused, not recomputed
+    const double nb = 1 / ::sqrt(sb0 * sb0 + cb0 * cb0);
+    double beta = ::atan2(sb0, cb0);
+    status_ = detail::check_angles(&alpha, &beta);
+    if (status_ != Status::ok) return;
+    geo_ = detail::build_cap_geometry(alpha, beta, sa, ca, sb0 * nb, cb0 * nb);
     check_representable();
   }
 
