@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <render.h>
 
 #include "cli_util.h"
@@ -64,6 +66,12 @@ int cmd_render(int argc, char** argv) {
     const std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     if (ext != ".exr" && ext != ".pfm" && ext != ".png")
       throw nusselt::cli::UsageError("output '" + out + "': use a .exr, .pfm or .png file name");
+    // fail before a long render, not after it: the output's folder must be writable
+    const size_t slash = out.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash + 1);
+    if (::access(dir.c_str(), W_OK) != 0)
+      throw nusselt::cli::UsageError("cannot write '" + out + "': folder '" + dir +
+                                     "' does not exist or is not writable");
     std::shared_ptr<const nr::Scene> scene;
     try {
       scene = scene_path.empty()
