@@ -31,6 +31,16 @@ NUSSELT_HOST_DEVICE inline double right_gap(const CapGeometry& g, const PlanePoi
   return c + x > 0.25 ? p.z2 / (c + x) : c - x;
 }
 
+// Both maps sweep the upper half (y >= 0) and mirror it for t < 1/2: u = |2t - 1| picks
+// the swept area u F/2, and 1 - u = 2 min(t, 1 - t) is kept without cancellation.
+struct SweepTarget {
+  double area, u_comp;
+};
+
+NUSSELT_HOST_DEVICE inline SweepTarget sweep_target(const CapGeometry& g, double t) {
+  return {::fabs(2 * t - 1) * (g.projected_solid_angle / 2), 2 * ::fmin(t, 1 - t)};
+}
+
 } // namespace detail
 
 // Plane point -> unit direction in the local frame (z = normal, x towards the cap). The

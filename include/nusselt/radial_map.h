@@ -123,9 +123,8 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
 NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s, double t,
                                                  int* iterations = nullptr) {
   using namespace detail;
-  const double u = ::fabs(2 * t - 1);
-  const double u_comp = 2 * ::fmin(t, 1 - t);
-  const double area = u * (g.projected_solid_angle / 2);
+  const SweepTarget target = sweep_target(g, t);
+  const double area = target.area, u_comp = target.u_comp;
   int it = 0;
   PlanePoint p{0, 0, 0};
   switch (g.config) {

@@ -23,9 +23,9 @@ void write_csv(std::ostream& os, const Table& t) {
   }
 }
 
-std::string npy_bytes(const Table& t) {
+std::string npy_preamble(const char* descr, size_t rows, size_t cols) {
   std::ostringstream h;
-  h << "{'descr': '<f8', 'fortran_order': False, 'shape': (" << t.rows() << ", " << t.names.size()
+  h << "{'descr': '" << descr << "', 'fortran_order': False, 'shape': (" << rows << ", " << cols
     << "), }";
   std::string header = h.str();
   // magic(6) + version(2) + len(2) + header + '\n', padded to a multiple of 64.
@@ -35,7 +35,11 @@ std::string npy_bytes(const Table& t) {
   std::string out("\x93NUMPY\x01\x00", 8);
   out.push_back(char(header.size() & 0xff));
   out.push_back(char(header.size() >> 8));
-  out += header;
+  return out + header;
+}
+
+std::string npy_bytes(const Table& t) {
+  std::string out = npy_preamble("<f8", t.rows(), t.names.size());
   const size_t n = t.values.size() * sizeof(double);
   const size_t at = out.size();
   out.resize(at + n);

@@ -26,6 +26,10 @@ void write_csv(std::ostream& os, const Table& t);
 // NumPy .npy, version 1.0, little-endian float64, C order, shape (rows, cols).
 std::string npy_bytes(const Table& t);
 
+// The .npy 1.0 preamble (magic, version, header padded to 64 bytes) for dtype `descr`
+// ("<f8", "<f4") and a 2-D C-order shape; the raw little-endian data follows it.
+std::string npy_preamble(const char* descr, size_t rows, size_t cols);
+
 // Writes `bytes` to `path` through `path.tmp.<pid>` + rename. Throws IoError naming the
 // path and the reason.
 void write_file_atomic(const std::string& path, const std::string& bytes);

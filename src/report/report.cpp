@@ -82,16 +82,7 @@ rd::Image crop(const rd::Image& im, const Rect& r) {
 
 // .npy, float32, shape (height, width).
 std::string npy_f32(int width, int height, const std::vector<double>& v) {
-  std::ostringstream h;
-  h << "{'descr': '<f4', 'fortran_order': False, 'shape': (" << height << ", " << width << "), }";
-  std::string header = h.str();
-  const size_t unpadded = 10 + header.size() + 1;
-  header.append((64 - unpadded % 64) % 64, ' ');
-  header.push_back('\n');
-  std::string out("\x93NUMPY\x01\x00", 8);
-  out.push_back(char(header.size() & 0xff));
-  out.push_back(char(header.size() >> 8));
-  out += header;
+  std::string out = npy_preamble("<f4", size_t(height), size_t(width));
   const size_t at = out.size();
   out.resize(at + v.size() * 4);
   for (size_t i = 0; i < v.size(); ++i) {
