@@ -26,7 +26,7 @@ if [ "$all" = 1 ]; then
   targets=(all)
 else
   targets=(nusselt nusselt_core_tests)
-  cmake --build "$build" --target help | grep -q nusselt_cli_tests && targets+=(nusselt_cli_tests)
+  [ -d "$build/tests/cli/CMakeFiles/nusselt_cli_tests.dir" ] && targets+=(nusselt_cli_tests)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 echo "ci/sanitize.sh: build $(( $(date +%s) - start )) s"

@@ -29,7 +29,7 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(fuzz_core)
   # fuzz_scene exists only when the renderer (src/render) is configured.
-  if cmake --build "$build" --target help 2> /dev/null | grep -q fuzz_scene; then targets+=(fuzz_scene); fi
+  [ -d "$build/fuzz/CMakeFiles/fuzz_scene.dir" ] && targets+=(fuzz_scene)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" > "$build/fuzz-build.log" 2>&1 ||
   { tail -40 "$build/fuzz-build.log"; exit 2; }
