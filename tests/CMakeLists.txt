@@ -9,6 +9,8 @@ add_executable(nusselt_core_tests
   test_uniformity.cpp
   test_world.cpp)
 target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common GTest::gtest_main nusselt_warnings)
+# the invariant checks shared with `nusselt selftest` and the fuzzers
+target_include_directories(nusselt_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/nusselt)
 gtest_discover_tests(nusselt_core_tests DISCOVERY_TIMEOUT 60)
 
 # Black-box tests of the command line (a small shell/python-free runner in CMake scripts).

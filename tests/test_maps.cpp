@@ -3,8 +3,10 @@
 // and the bound on the work of the one-dimensional inversions.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "common/rng.h"
+#include "selftest_checks.h"
 #include "test_support.h"
 
 namespace {
@@ -187,7 +189,7 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
           const PlanePoint q =
               m == Map::parallel
                   ? detail::parallel_ellipse_band(g, s, g.parallel_switch, u_comp, &it)
-                  : detail::radial_ellipse_sector(g, s, g.radial_switch);
+                  : detail::radial_ellipse_sector(g, s, g.radial_switch_angle);
           // tolerance: 1e-9 of the region, or 1e-12 of the map's slope in t there (a thin
           // ellipse makes the map steep: a t-ulp then moves the point by more than 1e-9)
           const double t = 0.5 + (m == Map::parallel ? g.parallel_switch : g.radial_switch) /
@@ -348,6 +350,48 @@ TEST(MapsRegression, AdversarialInputs) {
   const auto w = ProjectedCap<double>::distant({0, 0, 1}, 0.1, {1e-200, 0, 1e-200});
   ASSERT_TRUE(w.valid());
   EXPECT_NEAR(length(w.frame().z), 1.0, 1e-15);
+}
+
+// Inverse cases found by `nusselt selftest`: near cusps, on thin ellipses (|beta| ~ 1e-30,
+// even denormal) and on a zero-width chord, u is not determined by the direction, or a
+// rounded direction lies just outside the region; the inverse must still return a
+// preimage: sample(invert(w)) = w to the precision of T. Before the fixes these came back
+// 1e-9 (double) to 0.6 (a whole chord) away.
+template <class T>
+void expect_inverse_is_a_preimage(T alpha, T beta, Map map, T s, T t) {
+  const auto cap = ProjectedCap<T>::local(alpha, beta);
+  ASSERT_FALSE(cap.empty());
+  const auto w = cap.sample(map, {s, t});
+  const Vec2<T> v = cap.invert(map, w.direction);
+  // the backward error in the double twin (the float API rounds the same arithmetic),
+  // the criterion of `nusselt selftest`
+  const auto twin = ProjectedCap<double>::local(alpha, beta);
+  const auto b = selftest::inverse_backward_error(twin, map, vec_cast<double>(w.direction),
+                                                  std::numeric_limits<T>::epsilon());
+  EXPECT_LE(b.error, b.tolerance) << map_name(map) << " alpha=" << alpha << " beta=" << beta
+                                  << " u=(" << s << ", " << t << ") v=(" << v.x << ", " << v.y
+                                  << ")";
+  // and in absolute terms: before the fixes these were 1e-9 (double) to 0.64
+  EXPECT_LT(b.error, sizeof(T) == 4 ? 1e-7 : 1e-10) << map_name(map) << " alpha=" << alpha;
+}
+
+TEST(MapsRegression, InverseReturnsAPreimage) {
+  const double one_minus = 0x1.fffffep-1;
+  expect_inverse_is_a_preimage<double>(0x1.ffffffffffffep-1, -0x1.4484bfeebc2ap-100, Map::radial,
+                                       0.5, 0);
+  expect_inverse_is_a_preimage<double>(0x1.fffffffffffffp-1, 0x0.0000000000001p-1022, Map::radial,
+                                       0.5, 0);
+  expect_inverse_is_a_preimage<double>(0x1.0000000000001p-1, -0x1.4484bfeebc2ap-100, Map::radial,
+                                       0.5, 0);
+  expect_inverse_is_a_preimage<double>(0x1.91de2c0cf70aep+0, -0x1.8dd963ee1d883p+0, Map::parallel,
+                                       one_minus, one_minus);
+  expect_inverse_is_a_preimage<double>(0x1.ffffffffffffep-2, 0x1.0c6f7a0b5ed8dp-20, Map::parallel,
+                                       0.5, 0);
+  expect_inverse_is_a_preimage<float>(0x1.78861cp+0f, -0x1.041b04p-1f, Map::parallel,
+                                      0x1.fffffep-1f, 0x1.fffffep-1f);
+  expect_inverse_is_a_preimage<float>(0x1.47ae14p-7f, -0x1.197998p-40f, Map::radial, 0x1.0110f8p-3f,
+                                      0x1p-24f);
+  expect_inverse_is_a_preimage<float>(0x1.a36e32p-14f, 0x1p-149f, Map::radial, 0.5f, 0.0f);
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // the local (alpha, beta) of the geometry, an orthonormal frame, and directions that hit the
 // light; bad input is refused with a Status naming the problem.
 #include <cmath>
+#include <vector>
 
 #include "common/rng.h"
 #include "test_support.h"
@@ -131,6 +132,39 @@ TEST(World, UnnormalisedNormalIsNormalised) {
   const auto a = ProjectedCap<double>::sphere({0, 1, 3}, 1, {0, 0, 0}, {0, 0, 7});
   const auto b = ProjectedCap<double>::sphere({0, 1, 3}, 1, {0, 0, 0}, {0, 0, 1});
   EXPECT_DOUBLE_EQ(a.projected_solid_angle(), b.projected_solid_angle());
+}
+
+// The world-space set-up is exactly the local set-up of the angles it derives, and the
+// ellipse touches the unit circle at (xl, +-yl). Regression: reusing world-space sines and
+// cosines beside angles rounded near pi/2 put (xl, yl) 4% off the circle and broke area
+// preservation by 4% (found by `nusselt selftest`: a hemisphere-sized sun almost on the
+// normal, and spheres seen from just above their surface).
+TEST(World, GeometryIsTheLocalGeometryOfItsAngles) {
+  const V d{0x1.c84116bc95126p+17, 0x1.47f110f6f77c5p+18, 0x1.ac2843d364786p+16};
+  const V n{0x1.2441ca6e1a6bbp+263, 0x1.a4217ff645863p+263, 0x1.12425ff71addfp+262};
+  std::vector<ProjectedCap<double>> caps{ProjectedCap<double>::distant(d, 0x1.921fb54442d13p+0, n)};
+  nusselt::Pcg32 rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    const V nn = random_unit(rng);
+    const double gap = std::ldexp(1.0, -20 - int(rng.next_u32() % 30)); // 1e-6 .. 1e-15
+    const V c = 1000.0 * random_unit(rng);
+    caps.push_back(ProjectedCap<double>::sphere(c, (1 - gap) * length(c), {0, 0, 0}, nn));
+    caps.push_back(ProjectedCap<double>::distant(nn + gap * random_unit(rng),
+                                                 kHalfPi - gap * rng.next_double(), nn));
+  }
+  int partial = 0;
+  for (const auto& cap : caps) {
+    ASSERT_TRUE(cap.valid());
+    const CapGeometry& g = cap.geometry();
+    const CapGeometry l = make_cap_geometry(g.alpha, g.beta);
+    EXPECT_EQ(g.projected_solid_angle, l.projected_solid_angle);
+    EXPECT_EQ(g.xl, l.xl);
+    EXPECT_EQ(g.yl, l.yl);
+    if (g.config != Configuration::ellipse_lune && g.config != Configuration::lune) continue;
+    ++partial;
+    EXPECT_NEAR(g.xl * g.xl + g.yl * g.yl, 1, 1e-14) << g.alpha << " " << g.beta;
+  }
+  EXPECT_GT(partial, 100);
 }
 
 } // namespace

@@ -10,7 +10,9 @@
 //   pdf_zero      pdf <= 0 while the direction is strictly above the horizon
 //   pdf_mismatch  |pdf - cap.pdf(direction)| > tol
 //   inverse       |invert(direction) - u| > tol(u), tol scaled by the map's local
-//                 conditioning (1 / smallest singular value of d direction / d u)
+//                 conditioning (1 / smallest singular value of d direction / d u), and,
+//                 where u is not determined by the direction (the map is not one-to-one
+//                 there), |sample(invert(direction)) - direction| > 64 (eps_T + 1e-15)
 // and measures the area-preservation error | |dw/ds x dw/dt| pdf - 1 | by finite differences
 // (double caps, interior u only).
 #pragma once
@@ -136,9 +138,11 @@ struct CheckResult {
   double area_error = -1; // < 0: not measured
 };
 
-// Direction of sample(map, u) of the double twin, for the finite differences.
+// Direction of sample(map, u) of the double twin, for the finite differences: in the local
+// frame, since the rotation to world space preserves areas and singular values but its
+// rounding (1e-16 absolute) would swamp the differences of tiny caps.
 inline Vec3<double> twin_dir(const ProjectedCap<double>& twin, Map map, double s, double t) {
-  return twin.sample(map, {s, t}).direction;
+  return twin.sample(map, {s, t}).local;
 }
 
 struct Jacobian {
@@ -189,6 +193,33 @@ inline bool periodic_t(const CapGeometry& g, Map map) {
   // Radial: t = 0 and t = 1 both reach the far end of the ellipse on y = 0, except for the
   // lune, whose two ends are the cusps (xl, -yl) and (xl, yl).
   return map == Map::radial && g.config != Configuration::lune;
+}
+
+// Backward error of the inverse at direction w (of a cap of type T, machine epsilon eps).
+// Where the map is not one-to-one (a zero-width chord at t = 0 or 1, the radial centre
+// s = 0, a cusp), u is not a function of the direction: any preimage is a correct inverse.
+// Then v = invert(w) must be within 64 ulps (in u) of a preimage of w: |sample(v) - w| must
+// not exceed what moving v by 64 ulps does to sample(v) (reach), plus the rounding of w to
+// T. In the double twin: the core computes in double, T only rounds the result.
+struct BackwardError {
+  double error, tolerance;
+};
+inline BackwardError inverse_backward_error(const ProjectedCap<double>& twin, Map map,
+                                            Vec3<double> w, double eps) {
+  const Vec2<double> v = twin.invert(map, w);
+  const Vec3<double> wv = twin.sample(map, v).direction;
+  const double du = 64 * 2.220446049250313e-16;
+  double reach = 0;
+  for (int axis = 0; axis < 2; ++axis)
+    for (double sign : {-1.0, 1.0}) {
+      Vec2<double> n = v;
+      double& c = axis == 0 ? n.x : n.y;
+      c = std::min(1.0, std::max(0.0, c + sign * du));
+      const Vec3<double> d = twin.sample(map, n).direction - wv;
+      reach = std::max(reach, std::sqrt(dot(d, d)));
+    }
+  const Vec3<double> back = wv - w;
+  return {std::sqrt(dot(back, back)), 64 * (eps + 1e-15) + 4 * reach};
 }
 
 // Checks one sample. `twin` is ProjectedCap<double> built from the same (double-converted)
@@ -262,7 +293,15 @@ CheckResult check_sample(const ProjectedCap<T>& cap, const ProjectedCap<double>&
     const double sm = j.resolved ? sigma_min(j) : 0.0;
     // Direction error: the rounding of the result to T (and of u to T) plus the double
     // arithmetic of the inverse; du ~ dw / sigma_min.
-    const double tol = base_tol + 64 * (double(eps) + 1e-15) / std::max(sm, 1e-300);
+    double tol = base_tol + 64 * (double(eps) + 1e-15) / std::max(sm, 1e-300);
+    if (r.inverse_error > tol) {
+      // Where the map is not one-to-one or too steep for differences to resolve: the
+      // backward error (inverse_backward_error).
+      const BackwardError b =
+          inverse_backward_error(twin, map, vec_cast<double>(ds.direction), double(eps));
+      r.inverse_error = b.error; // now a direction error
+      tol = b.tolerance;
+    }
     r.inverse_ratio = r.inverse_error / tol;
     if (r.inverse_error > tol) r.flags |= kInverse;
     if (area && std::is_same<T, double>::value && j.resolved) {

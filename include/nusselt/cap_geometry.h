@@ -93,8 +93,11 @@ struct CapGeometry {
   double half_lune = 0;                // L: half the lune area
   double parallel_switch = 0;          // ellipse+lune: area of the band 0 <= y <= yl (upper half)
   double radial_switch = 0;            // ellipse+lune: sector area up to phi_l
-  double projected_solid_angle = 0;    // F = 2 (E + L)
-  double solid_angle = 0;              // 2 pi (1 - cos alpha)
+  double radial_switch_angle = 0;      // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
+  double radial_switch_rest =
+      0; // ellipse+lune: ellipse sector beyond it, (pi - theta'_l) ax ay / 2
+  double projected_solid_angle = 0; // F = 2 (E + L)
+  double solid_angle = 0;           // 2 pi (1 - cos alpha)
 
   NUSSELT_HOST_DEVICE bool visible() const {
     return config != Configuration::invalid && config != Configuration::invisible;
@@ -287,6 +290,9 @@ NUSSELT_HOST_DEVICE inline CapGeometry build_cap_geometry(double alpha, double b
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, g.yl);
     g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
+    // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
+    g.radial_switch_angle = ::atan2(g.yl, g.xl * g.abs_sin_beta);
+    g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
   return g;

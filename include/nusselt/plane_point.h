@@ -25,10 +25,12 @@ NUSSELT_HOST_DEVICE inline double left_gap(const CapGeometry& g, double c, doubl
 }
 
 // Horizontal gap from a point back to the circle's right side, sqrt(1 - y^2) - x, from the
-// height: z^2 / (sqrt(1 - y^2) + x) (exact near the right horizon).
+// height: z^2 / (sqrt(1 - y^2) + x), exact near the right horizon and wherever the sum does
+// not cancel (x >= 0: also near the top of the circle, where c - x would carry the
+// rounding of y magnified |y| / c times).
 NUSSELT_HOST_DEVICE inline double right_gap(const CapGeometry& g, const PlanePoint& p) {
   const double c = ::sqrt((1 - p.y) * (1 + p.y)), x = g.xe + p.dx;
-  return c + x > 0.25 ? p.z2 / (c + x) : c - x;
+  return (x >= 0 || c + x > 0.25) && c + x > 0 ? p.z2 / (c + x) : c - x;
 }
 
 // Both maps sweep the upper half (y >= 0) and mirror it for t < 1/2: u = |2t - 1| picks
@@ -53,12 +55,15 @@ NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g,
   return {x * inv, p.y * inv, z * inv};
 }
 
-// Local unit direction -> plane offsets. dx = (eps - g(y)) - gap with the gap to the circle
-// from the height, z^2 / (sqrt(1 - y^2) + x): exact however thin the region.
+// Local unit direction -> plane offsets. Where |y| < x, dx = (eps - g(y)) - gap with the gap
+// to the circle from the height, z^2 / (sqrt(1 - y^2) + x): exact however thin the region
+// near the right horizon. Elsewhere dx = x - xe: there sqrt(1 - y^2) would carry |y| / c
+// times the rounding of y (near the top of the circle, where cusps of big lunes lie), while
+// x itself is good to an ulp.
 NUSSELT_HOST_DEVICE inline PlanePoint direction_to_plane(const CapGeometry& g, Vec3<double> w) {
-  const double c = ::sqrt((1 - w.y) * (1 + w.y));
   const double z2 = w.z * w.z;
-  if (!(c + w.x > 0.25)) return {w.x - g.xe, w.y, z2}; // far side of the disk: no thin region
+  if (!(w.x > ::fabs(w.y))) return {w.x - g.xe, w.y, z2};
+  const double c = ::sqrt((1 - w.y) * (1 + w.y));
   return {(g.eps - detail::circle_gap(w.y)) - z2 / (c + w.x), w.y, z2};
 }
 

@@ -92,7 +92,7 @@ public:
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
     const double cad = ::sqrt((d - r) * (d + r));
-    c.set_direction(detail::normalized(v), ::atan2(r, cad), r / d, cad / d);
+    c.set_direction(detail::normalized(v), ::atan2(r, cad));
     return c;
   }
 
@@ -107,7 +107,7 @@ public:
     const Vec3<double> ud = detail::normalized(dd);
     if (!(length(ud) > 0.5)) return c.fail(Status::degenerate_direction);
     if (!c.set_normal(n)) return c;
-    c.set_direction(ud, a, ::sin(a), ::cos(a));
+    c.set_direction(ud, a);
     return c;
   }
 
@@ -161,6 +161,10 @@ public:
   }
   NUSSELT_HOST_DEVICE Vec2<T> invert_local(Map map, Vec3<double> w) const {
     if (empty()) return {T(0.5), T(0.5)};
+    // A direction rounded to T is off the unit sphere by up to an ulp of T; the plane
+    // point takes y and the height z from it, so near a cusp or the horizon that ulp would
+    // move x by many ulps. Back onto the sphere first, in double.
+    w = detail::normalized(w);
     Vec2<double> u;
     if (map == Map::cone) {
       u = invert_uniform_cone_sample(local_to_cone(w), geo_.one_minus_cos_alpha);
@@ -198,9 +202,13 @@ private:
     return true;
   }
 
-  // Unit direction c to the cap centre: builds x, y and the local geometry, given alpha
-  // with its sine and cosine.
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha, double sa, double ca) {
+  // Unit direction c to the cap centre: builds x, y and the local geometry of half-angle
+  // alpha. The angles are the master copy: the geometry is exactly make_cap_geometry(alpha,
+  // beta), with sines and cosines recomputed from them. Reusing the world-space sines and
+  // cosines instead mixes two roundings of the same angle; where a cosine is tiny (beta or
+  // alpha within 1e-13 of pi/2) that moved the tangency point (xl, yl) off the unit circle
+  // and broke area preservation by percents.
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha) {
     const double sb0 = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
     const Vec3<double> proj = c - sb0 * frame_.z;
     const double cb0 = length(proj);
@@ -208,12 +216,8 @@ private:
     // a second Gram-Schmidt pass: proj loses orthogonality when c is nearly along n
     frame_.x = detail::normalized(frame_.x - dot(frame_.x, frame_.z) * frame_.z);
     frame_.y = cross(frame_.z, frame_.x);
-    // beta from (sin, cos) normalised to the unit circle; sin, cos reused, not recomputed
-    const double nb = 1 / ::sqrt(sb0 * sb0 + cb0 * cb0);
-    double beta = ::atan2(sb0, cb0);
-    status_ = detail::check_angles(&alpha, &beta);
+    geo_ = make_cap_geometry(alpha, ::atan2(sb0, cb0), &status_);
     if (status_ != Status::ok) return;
-    geo_ = detail::build_cap_geometry(alpha, beta, sa, ca, sb0 * nb, cb0 * nb);
     check_representable();
   }
 

@@ -22,12 +22,11 @@ NUSSELT_HOST_DEVICE inline double rim_height(const CapGeometry& g, double one_mi
 }
 
 // Ellipse sectors in scaled coordinates, where the sector area (ax ay / 2) theta' is linear
-// in the angle theta': closed form. Used by the ellipse and inside cases and above the
-// switch angle of ellipse+lune. Height: r_c^2 - r^2 = (r_c^2 - r_e^2) + (1 - s) r_e^2, with
-// r_c - r_e = z_E^2 / (r_e + r_b).
+// in the angle theta': closed form (the caller turns the area into tp). Used by the ellipse
+// and inside cases and above the switch angle of ellipse+lune. Height: r_c^2 - r^2 =
+// (r_c^2 - r_e^2) + (1 - s) r_e^2, with r_c - r_e = z_E^2 / (r_e + r_b).
 NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g, double s,
-                                                            double area) {
-  const double tp = 2 * (area - g.half_lune) / (g.ax * g.ay);
+                                                            double tp) {
   const double rs = ::sqrt(s);
   const double ex = g.ax * ::cos(tp), ey = g.ay * ::sin(tp); // the ellipse point
   const double re = ::sqrt(ex * ex + ey * ey), r = rs * re;  // (no underflow for tiny s)
@@ -130,12 +129,16 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s,
   switch (g.config) {
   case Configuration::ellipse:
   case Configuration::inside:
-    p = radial_ellipse_sector(g, s, area);
+    p = radial_ellipse_sector(g, s, 2 * area / (g.ax * g.ay));
     break;
-  case Configuration::ellipse_lune:
-    p = area > g.radial_switch && g.half_ellipse > 0 ? radial_ellipse_sector(g, s, area)
-                                                     : radial_circle_sector(g, s, area, &it);
+  case Configuration::ellipse_lune: {
+    // Beyond the switch, the area still to sweep decides and gives the angle, counted back
+    // from pi: a thin ellipse (ax -> 0) makes (area - switch) / (ax ay) all rounding error.
+    const double rest = u_comp * (g.projected_solid_angle / 2);
+    p = rest < g.radial_switch_rest ? radial_ellipse_sector(g, s, kPi - 2 * rest / (g.ax * g.ay))
+                                    : radial_circle_sector(g, s, area, &it);
     break;
+  }
   case Configuration::lune:
     p = radial_lune(g, s, area, u_comp, &it);
     break;
@@ -155,9 +158,13 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
   const double theta = ::atan2(y, p.dx);
   const bool sector =
       g.config == Configuration::ellipse || g.config == Configuration::inside ||
-      (g.config == Configuration::ellipse_lune && theta > g.phi_l && g.half_ellipse > 0);
+      (g.config == Configuration::ellipse_lune && theta > g.phi_l && g.radial_switch_rest > 0);
   if (sector) {
-    const double ex = p.dx / g.ax, ey = y / g.ay;
+    const double ey = ::fmin(1.0, y / g.ay);
+    double ex = p.dx / g.ax;
+    // Outside the ellipse by rounding (a thin ellipse: x - xe is all rounding error): the
+    // rim point at the same height, which y determines.
+    if (ex * ex + ey * ey > 1) ex = ::copysign(::sqrt((1 - ey) * (1 + ey)), ex);
     area = g.half_lune + g.ax * g.ay / 2 * ::atan2(ey, ex);
     s = ex * ex + ey * ey;
   } else if (g.config == Configuration::ellipse_lune) {
@@ -168,7 +175,14 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
     s = r2 / (rc * rc);
   } else if (g.config == Configuration::lune) {
     // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), r_c - r = z^2 / (r + r_b) from the height.
-    const LuneRay l = lune_ray(g, theta);
+    // A point the cap accepts may lie outside the lune by rounding (pdf's chord slack):
+    // left of the ellipse's right rim (a thin ellipse: x - xe is all rounding error), it
+    // belongs to the rim point at the same height, which y determines; beyond the cusp
+    // (angles past phi_l), to the cusp ray.
+    const double ey = y / g.ay, ex = p.dx / g.ax;
+    const double rim = ey < 1 ? ::sqrt((1 - ey) * (1 + ey)) : 0; // rim's ex at height y
+    const double angle = ey < 1 && !(ex >= rim) ? ::atan2(y, g.ax * rim) : theta;
+    const LuneRay l = lune_ray(g, ::fmin(angle, g.phi_l));
     const double rr = ::sqrt(p.dx * p.dx + y * y);
     area = lune_sector_area(g, l);
     s = l.width2 > 0 ? 1 - p.z2 / (rr + l.rb) * (l.rc + rr) / l.width2 : 0.5;
