@@ -383,6 +383,14 @@ TEST(MapsRegression, InverseReturnsAPreimage) {
                                        0.5, 0);
   expect_inverse_is_a_preimage<double>(0x1.0000000000001p-1, -0x1.4484bfeebc2ap-100, Map::radial,
                                        0.5, 0);
+  expect_inverse_is_a_preimage<double>(0.3, -0x0.0000000000001p-1022, Map::radial, 0.5, 0.3);
+  expect_inverse_is_a_preimage<double>(0.3, -0x0.0000000000001p-1022, Map::radial, 0.5, 0);
+  expect_inverse_is_a_preimage<double>(0.3, 0x0.0000000000001p-1022, Map::radial, 0.5, 0);
+  expect_inverse_is_a_preimage<double>(0x1.999999999999cp-4, 0x1.921fa47d4b30dp+0, Map::radial, 1,
+                                       0x1.8000dcf690a4ep-1);
+  expect_inverse_is_a_preimage<float>(1.0f, 0x1.921fa4p+0f, Map::radial, 1.0f, 0x1.80025p-1f);
+  expect_inverse_is_a_preimage<double>(0x1.921fb54441b8p+0, 0x1.921fb54441b7ep+0, Map::parallel, 0,
+                                       0x1.7bb7dc842p-17);
   expect_inverse_is_a_preimage<double>(0x1.91de2c0cf70aep+0, -0x1.8dd963ee1d883p+0, Map::parallel,
                                        one_minus, one_minus);
   expect_inverse_is_a_preimage<double>(0x1.ffffffffffffep-2, 0x1.0c6f7a0b5ed8dp-20, Map::parallel,

@@ -167,4 +167,25 @@ TEST(World, GeometryIsTheLocalGeometryOfItsAngles) {
   EXPECT_GT(partial, 100);
 }
 
+// Found by fuzz_core: spheres at scales where (d - r)(d + r) underflows (d ~ 1e-200 and
+// below) came out as alpha = pi/2; normals of denormal length overflowed 1 / max|n|.
+TEST(World, ExtremeScalesKeepTheirAngles) {
+  const V c1{0x1.1p-991, 0x1.f04p-1004, 0x1.fc90fdap-1020}, p1{0, 0, 0x1.f730be03fp-1020};
+  const auto a = ProjectedCap<double>::sphere(c1, 0x1.fp-1020, p1, {0, 0x1p-15, 0});
+  ASSERT_TRUE(a.valid());
+  const V v1 = std::ldexp(1.0, 1000) * (c1 - p1); // scaled up: |c1 - p1|^2 underflows
+  EXPECT_NEAR(a.geometry().alpha, std::ldexp(0x1.fp-1020, 1000) / length(v1), 1e-12 * 3.4e-9);
+  const double k = 0x1.1111111111111p-750;
+  const auto b = ProjectedCap<double>::sphere({k, k, k}, k, {0, 0, 0}, {0, 1, 0});
+  ASSERT_TRUE(b.valid());
+  EXPECT_NEAR(b.geometry().alpha, std::asin(1 / std::sqrt(3.0)), 1e-15);
+  // the same light at unit scale: the same geometry
+  const auto b1 = ProjectedCap<double>::sphere({1, 1, 1}, 1, {0, 0, 0}, {0, 1, 0});
+  EXPECT_NEAR(b.projected_solid_angle(), b1.projected_solid_angle(), 1e-15);
+  const auto n = ProjectedCap<double>::distant({1, 1, 1}, 0.1, {0x1p-1070, 0x1p-1072, 0});
+  ASSERT_TRUE(n.valid());
+  EXPECT_NEAR(length(n.frame().z), 1, 1e-15);
+  EXPECT_NEAR(n.frame().z.x, 4 / std::sqrt(17.0), 1e-15);
+}
+
 } // namespace

@@ -139,6 +139,26 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_map(const CapGeometry& g, double 
   return p;
 }
 
+namespace detail {
+// s of a point on the ellipse chord at height y >= 0 (half-width half), by whichever of two
+// forms rounds less:
+//   (dx + half) / (2 half): half carries (ax/ay)^2 y / half times the rounding of y (large
+//     near the bottom or top of the chord), dx an ulp of itself;
+//   from the nearer chord end, (distance to the circle) - (gap between chord end and
+//     circle): both exact, z^2 / (c -+ x) and the perfect squares of left_gap and
+//     ellipse_circle_gap, so it rounds like the distance to the circle.
+NUSSELT_HOST_DEVICE inline double band_position(const CapGeometry& g, const PlanePoint& p, double y,
+                                                double half) {
+  const double x = g.xe + p.dx, c = circle_at(g, y).c;
+  const double k = g.abs_sin_beta; // ax / ay
+  const double centre_error = ::fabs(p.dx) + k * k * y * y / half;
+  const double to_circle = x < 0 ? c + x : c - x;
+  if (!(to_circle < centre_error)) return (p.dx + half) / (2 * half);
+  if (x < 0) return (p.z2 / (c - x) - left_gap(g, c, half)) / (2 * half); // z^2/(c-x) = c + x
+  return 1 - (right_gap(g, p) - ellipse_circle_gap(g, y, half, c)) / (2 * half);
+}
+} // namespace detail
+
 // Inverse of parallel_map for a point of the region: (s, t) in [0, 1]^2.
 NUSSELT_HOST_DEVICE inline Vec2<double> parallel_map_inverse(const CapGeometry& g, PlanePoint p) {
   using namespace detail;
@@ -149,7 +169,7 @@ NUSSELT_HOST_DEVICE inline Vec2<double> parallel_map_inverse(const CapGeometry& 
   if (band) {
     const double half = ellipse_half_width(g, y);
     area = 2 * ellipse_sweep_area(g, y) + g.half_lune;
-    if (half > 0) s = (p.dx + half) / (2 * half);
+    if (half > 0) s = band_position(g, p, y, half);
   } else if (g.config == Configuration::ellipse_lune || g.config == Configuration::lune) {
     // The chord ends on the circle: s = 1 - gap / width, the gap from the height.
     const bool lune = g.config == Configuration::lune;

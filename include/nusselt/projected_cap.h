@@ -46,7 +46,7 @@ namespace detail {
 NUSSELT_HOST_DEVICE inline Vec3<double> normalized(Vec3<double> v) {
   const double m = ::fmax(::fabs(v.x), ::fmax(::fabs(v.y), ::fabs(v.z)));
   if (!(m > 0)) return {0, 0, 0};
-  const Vec3<double> w = (1 / m) * v;
+  const Vec3<double> w{v.x / m, v.y / m, v.z / m}; // not (1 / m) v: 1 / m overflows for denormal m
   return (1 / length(w)) * w;
 }
 
@@ -81,18 +81,22 @@ public:
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) return c.fail(Status::not_finite);
     if (!(r > 0)) return c.fail(Status::nonpositive_radius);
     if (!c.set_normal(n)) return c;
-    const Vec3<double> v = cd - pd;
-    const double m = ::fmax(::fabs(v.x), ::fmax(::fabs(v.y), ::fabs(v.z)));
-    const double d = m > 0 ? m * length((1 / m) * v) : 0; // |v| without under/overflow
-    if (d <= r) {
+    // In units of m = max |(c - p) / 2|: neither the offset nor d^2 - r^2 can over- or
+    // underflow (unscaled, (d - r)(d + r) underflowed to 0 for d ~ 1e-200 and gave
+    // alpha = pi/2 for a tiny light).
+    const Vec3<double> h = 0.5 * cd - 0.5 * pd;
+    const double m = ::fmax(::fabs(h.x), ::fmax(::fabs(h.y), ::fabs(h.z)));
+    const Vec3<double> e = m > 0 ? Vec3<double>{h.x / m, h.y / m, h.z / m} : h;
+    const double d = length(e), rs = r / m / 2; // d in [1, sqrt 3] unless m = 0
+    if (!(d > rs)) {
       c.geo_ = make_inside_geometry();
       c.frame_.x = detail::any_orthonormal(c.frame_.z);
       c.frame_.y = cross(c.frame_.z, c.frame_.x);
       return c;
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
-    const double cad = ::sqrt((d - r) * (d + r));
-    c.set_direction(detail::normalized(v), ::atan2(r, cad));
+    const double cad = ::sqrt((d - rs) * (d + rs));
+    c.set_direction((1 / d) * e, ::atan2(rs, cad));
     return c;
   }
 

@@ -21,6 +21,25 @@ NUSSELT_HOST_DEVICE inline double rim_height(const CapGeometry& g, double one_mi
   return g.sin_alpha_minus_abs_beta - g.sin_alpha * g.cos_beta * one_minus_cos_tp;
 }
 
+// dx / ax; an ellipse of zero width (ax underflows) gives +-inf, never NaN.
+NUSSELT_HOST_DEVICE inline double scaled_dx(const CapGeometry& g, double dx) {
+  return g.ax > 0 ? dx / g.ax : ::copysign(HUGE_VAL, dx);
+}
+
+// A point (ex, ey) = (dx / ax, y / ay), ey in [0, 1], just off the ellipse's rim (rounding:
+// the cap accepts it), moved onto the rim along the coordinate whose rounding weighs more
+// in ex^2 + ey^2: dx and y carry errors of an ulp, so ex carries ulp / ax and ey ulp / ay.
+// Blaming the other coordinate is ill-conditioned: keeping y on a thin ellipse's rim is
+// exact, keeping it near the top of a round one moves the angle by 1e4 ulps. right_rim:
+// the point must land on the rim's right half (the lune's inner boundary).
+NUSSELT_HOST_DEVICE inline void onto_rim(const CapGeometry& g, bool right_rim, double* ex,
+                                         double* ey) {
+  if ((right_rim && *ex < 0) || ::fabs(*ex) * g.ay > *ey * g.ax)
+    *ex = ::copysign(::sqrt((1 - *ey) * (1 + *ey)), right_rim ? 1.0 : *ex);
+  else
+    *ey = ::sqrt((1 - ::fabs(*ex)) * (1 + ::fabs(*ex))); // |ex| <= ey ax / ay <= 1
+}
+
 // Ellipse sectors in scaled coordinates, where the sector area (ax ay / 2) theta' is linear
 // in the angle theta': closed form (the caller turns the area into tp). Used by the ellipse
 // and inside cases and above the switch angle of ellipse+lune. Height: r_c^2 - r^2 =
@@ -160,11 +179,8 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
       g.config == Configuration::ellipse || g.config == Configuration::inside ||
       (g.config == Configuration::ellipse_lune && theta > g.phi_l && g.radial_switch_rest > 0);
   if (sector) {
-    const double ey = ::fmin(1.0, y / g.ay);
-    double ex = p.dx / g.ax;
-    // Outside the ellipse by rounding (a thin ellipse: x - xe is all rounding error): the
-    // rim point at the same height, which y determines.
-    if (ex * ex + ey * ey > 1) ex = ::copysign(::sqrt((1 - ey) * (1 + ey)), ex);
+    double ex = scaled_dx(g, p.dx), ey = ::fmin(1.0, y / g.ay);
+    if (ex * ex + ey * ey > 1) onto_rim(g, false, &ex, &ey); // outside by rounding
     area = g.half_lune + g.ax * g.ay / 2 * ::atan2(ey, ex);
     s = ex * ex + ey * ey;
   } else if (g.config == Configuration::ellipse_lune) {
@@ -176,12 +192,14 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
   } else if (g.config == Configuration::lune) {
     // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), r_c - r = z^2 / (r + r_b) from the height.
     // A point the cap accepts may lie outside the lune by rounding (pdf's chord slack):
-    // left of the ellipse's right rim (a thin ellipse: x - xe is all rounding error), it
-    // belongs to the rim point at the same height, which y determines; beyond the cusp
-    // (angles past phi_l), to the cusp ray.
-    const double ey = y / g.ay, ex = p.dx / g.ax;
-    const double rim = ey < 1 ? ::sqrt((1 - ey) * (1 + ey)) : 0; // rim's ex at height y
-    const double angle = ey < 1 && !(ex >= rim) ? ::atan2(y, g.ax * rim) : theta;
+    // left of the ellipse's right rim (on a thin ellipse, x - xe is all rounding error),
+    // it belongs to the rim (onto_rim); beyond the cusp (angles past phi_l), to the cusp ray.
+    double ex = scaled_dx(g, p.dx), ey = ::fmin(1.0, y / g.ay);
+    double angle = theta;
+    if (ey < 1 && !(ex >= ::sqrt((1 - ey) * (1 + ey)))) {
+      onto_rim(g, true, &ex, &ey);
+      angle = ::atan2(g.ay * ey, g.ax * ex);
+    }
     const LuneRay l = lune_ray(g, ::fmin(angle, g.phi_l));
     const double rr = ::sqrt(p.dx * p.dx + y * y);
     area = lune_sector_area(g, l);
