@@ -134,12 +134,13 @@ TEST(World, UnnormalisedNormalIsNormalised) {
   EXPECT_DOUBLE_EQ(a.projected_solid_angle(), b.projected_solid_angle());
 }
 
-// The world-space set-up is exactly the local set-up of the angles it derives, and the
-// ellipse touches the unit circle at (xl, +-yl). Regression: reusing world-space sines and
-// cosines beside angles rounded near pi/2 put (xl, yl) 4% off the circle and broke area
-// preservation by 4% (found by `nusselt selftest`: a hemisphere-sized sun almost on the
-// normal, and spheres seen from just above their surface).
-TEST(World, GeometryIsTheLocalGeometryOfItsAngles) {
+// World-space set-ups describe the cap by sines and cosines, and take the differences of
+// angles from them, so the ellipse touches the unit circle at (xl, +-yl) and F agrees with
+// the local set-up of the derived angles. Regression: mixing an angle rounded near pi/2
+// with the world-space cosine put (xl, yl) 9% off the circle and broke area preservation
+// by 4% (found by `nusselt selftest`: a hemisphere-sized sun almost on the normal, and
+// spheres seen from just above their surface).
+TEST(World, TangencyPointIsOnTheUnitCircle) {
   const V d{0x1.c84116bc95126p+17, 0x1.47f110f6f77c5p+18, 0x1.ac2843d364786p+16};
   const V n{0x1.2441ca6e1a6bbp+263, 0x1.a4217ff645863p+263, 0x1.12425ff71addfp+262};
   std::vector<ProjectedCap<double>> caps{ProjectedCap<double>::distant(d, 0x1.921fb54442d13p+0, n)};
@@ -157,14 +158,45 @@ TEST(World, GeometryIsTheLocalGeometryOfItsAngles) {
     ASSERT_TRUE(cap.valid());
     const CapGeometry& g = cap.geometry();
     const CapGeometry l = make_cap_geometry(g.alpha, g.beta);
-    EXPECT_EQ(g.projected_solid_angle, l.projected_solid_angle);
-    EXPECT_EQ(g.xl, l.xl);
-    EXPECT_EQ(g.yl, l.yl);
+    EXPECT_NEAR(g.projected_solid_angle, l.projected_solid_angle, 1e-12);
     if (g.config != Configuration::ellipse_lune && g.config != Configuration::lune) continue;
     ++partial;
     EXPECT_NEAR(g.xl * g.xl + g.yl * g.yl, 1, 1e-14) << g.alpha << " " << g.beta;
   }
   EXPECT_GT(partial, 100);
+  // area preservation of the hemisphere-sized sun: |dw/ds x dw/dt| pdf = 1
+  const auto& cap = caps[0];
+  for (Map m : {Map::parallel, Map::radial}) {
+    const double h = 1e-5, s = 0.5, t = 0.5;
+    auto w = [&](double a, double b) { return cap.sample(m, {a, b}).local; };
+    const V ds = (1 / (2 * h)) * (w(s + h, t) - w(s - h, t));
+    const V dt = (1 / (2 * h)) * (w(s, t + h) - w(s, t - h));
+    EXPECT_NEAR(length(cross(ds, dt)) * cap.sample(m, {s, t}).pdf, 1, 1e-6) << map_name(m);
+  }
+}
+
+// Found by fuzz_core: a light exactly on the normal has cos(beta) = 0 in its set-up, not
+// cos(double(pi/2)) = 6e-17, which moved caps below 1e-16 rad off their centre.
+TEST(World, TinyCapOnTheNormalStaysOnItsCentre) {
+  // a centre along the normal but longer than 1 by rounding: proj = c - (c.n) n is along n
+  const auto on = ProjectedCap<double>::distant({0, 0, 1}, 0.1, {0, 0, 1});
+  EXPECT_NEAR(dot(on.frame().x, on.frame().z), 0, 1e-16);
+  EXPECT_NEAR(length(on.frame().x), 1, 1e-15);
+  const auto odd = ProjectedCap<double>::sphere({0, 0, 1.0000000000000002}, 0.5, {0, 0, 0},
+                                                {0, 0, 0.9999999999999999});
+  EXPECT_NEAR(length(odd.frame().x), 1, 1e-15);
+  EXPECT_NEAR(dot(odd.frame().x, odd.frame().z), 0, 1e-16);
+  for (double a : {1e-48, 1e-20, 4e-11, 1e-3}) {
+    const auto cap = ProjectedCap<double>::distant({0, 0, 3}, a, {0, 0, 1});
+    ASSERT_FALSE(cap.empty());
+    for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+      const auto smp = cap.sample(m, {0.3, 0.7});
+      const V w = smp.direction;
+      const double angle = std::atan2(std::hypot(w.x, w.y), w.z);
+      EXPECT_LE(angle, a * (1 + 1e-12)) << a << " " << map_name(m);
+      EXPECT_NEAR(cap.pdf(m, w), smp.pdf, 1e-12 * smp.pdf) << a << " " << map_name(m);
+    }
+  }
 }
 
 // Found by fuzz_core: spheres at scales where (d - r)(d + r) underflows (d ~ 1e-200 and

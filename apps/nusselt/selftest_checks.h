@@ -33,7 +33,7 @@ enum Flag : unsigned {
   kPdfZero = 1u << 5,
   kPdfMismatch = 1u << 6,
   kInverse = 1u << 7,
-  kHorizonPdf = 1u << 8, // informational: pdf exactly 0 for a direction exactly on the horizon
+  kHorizonPdf = 1u << 8, // informational: pdf 0 on the horizon (cos / F underflows in T)
   kConeBelow = 1u << 9,  // informational: the cone baseline samples below the horizon
 };
 constexpr int kFlagCount = 10;
@@ -265,7 +265,10 @@ CheckResult check_sample(const ProjectedCap<T>& cap, const ProjectedCap<double>&
   // pdf.
   const double pdf = double(ds.pdf);
   if (!(pdf > 0)) {
-    if (projected && ds.local.z == 0)
+    // on the horizon, or so near it that cos(theta) / F underflows in T: pdf 0 is the
+    // correctly rounded value of the double pdf (the twin's: the core computes in double)
+    const double exact = twin.sample(map, {double(u.x), double(u.y)}).pdf;
+    if (projected && (ds.local.z == 0 || T(exact) == 0))
       r.flags |= kHorizonPdf;
     else
       r.flags |= kPdfZero;

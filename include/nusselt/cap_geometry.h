@@ -235,12 +235,37 @@ NUSSELT_HOST_DEVICE inline double ellipse_sector_area(const CapGeometry& g, doub
 
 namespace detail {
 
-// The set-up proper, from valid angles and their sines and cosines (world-space set-ups
-// know these without calling sin and cos again). Only what the configuration needs is
-// computed: the half-angle sines h = sin((alpha - |beta|)/2), hp = sin((alpha + |beta|)/2)
-// carry every difference of nearly equal angles.
+// sin(d), and the half-angle sines h = sin(d/2), hp = sin((alpha + |beta|)/2), of the angle
+// difference d = alpha - |beta|: they carry every difference of nearly equal angles.
+struct AngleDifference {
+  double sin_d, h, hp;
+};
+
+// From exact angles (the local-frame set-up): alpha - |beta| is exact when small.
+NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double alpha, double beta) {
+  const double ab = ::fabs(beta);
+  return {::sin(alpha - ab), ::sin((alpha - ab) / 2), ::sin((alpha + ab) / 2)};
+}
+
+// From sines and cosines (world-space set-ups, which know these and not exact angles: an
+// angle rounded near pi/2 does not determine its tiny cosine, and mixing the two forms put
+// the tangency point off the unit circle). d in [-pi/2, pi/2], so cos d >= 0 and
+// sin(d/2) = sin d / sqrt(2 (1 + cos d)); alpha + |beta| in [0, pi].
+NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca, double sb,
+                                                            double cb) {
+  const double asb = ::fabs(sb);
+  const double sd = sa * cb - ca * asb, cd = ca * cb + sa * asb;
+  const double sp = sa * cb + ca * asb, cp = ca * cb - sa * asb;
+  const double hp = cp > 0 ? sp / ::sqrt(2 * (1 + cp)) : ::sqrt((1 - cp) / 2);
+  return {sd, sd / ::sqrt(2 * (1 + cd)), hp};
+}
+
+// The set-up proper, from valid angles, their sines and cosines and their difference (one
+// consistent description: the configuration is decided on the sign of sin(alpha - |beta|),
+// the quantity the geometry uses). Only what the configuration needs is computed.
 NUSSELT_HOST_DEVICE inline CapGeometry build_cap_geometry(double alpha, double beta, double sa,
-                                                          double ca, double sb, double cb) {
+                                                          double ca, double sb, double cb,
+                                                          AngleDifference ad) {
   CapGeometry g;
   g.alpha = alpha;
   g.beta = beta;
@@ -251,7 +276,7 @@ NUSSELT_HOST_DEVICE inline CapGeometry build_cap_geometry(double alpha, double b
   g.abs_sin_beta = ::fabs(sb);
   g.one_minus_cos_alpha = sa * sa / (1 + ca); // 2 sin^2(alpha/2), ca >= 0
   g.solid_angle = kTwoPi * g.one_minus_cos_alpha;
-  if (alpha == 0 || beta <= -alpha) {
+  if (!(sa > 0) || (sb < 0 && !(ad.sin_d > 0))) { // alpha = 0 or beta <= -alpha
     g.config = Configuration::invisible;
     return g;
   }
@@ -261,10 +286,9 @@ NUSSELT_HOST_DEVICE inline CapGeometry build_cap_geometry(double alpha, double b
   g.ax = sa * g.abs_sin_beta;
   g.ay = sa;
   g.cos2_alpha = ca * ca;
-  const double ab = ::fabs(beta);
-  const double h = ::sin((alpha - ab) / 2), hp = ::sin((alpha + ab) / 2);
-  g.sin_alpha_minus_abs_beta = ::sin(alpha - ab); // alpha - |beta| is exact when small
-  if (beta >= alpha) {
+  const double h = ad.h, hp = ad.hp;
+  g.sin_alpha_minus_abs_beta = ad.sin_d;
+  if (!(ad.sin_d > 0)) { // beta >= alpha
     g.config = Configuration::ellipse;
     g.cos_alpha_minus_cos_beta = -2 * hp * h; // 2 sin((a+b)/2) sin((b-a)/2) >= 0
     g.half_ellipse = kPi * g.ax * g.ay / 2;
@@ -320,7 +344,7 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
   if (status) *status = st;
   if (st != Status::ok) return CapGeometry{};
   return detail::build_cap_geometry(alpha, beta, ::sin(alpha), ::cos(alpha), ::sin(beta),
-                                    ::cos(beta));
+                                    ::cos(beta), detail::angle_difference(alpha, beta));
 }
 
 // The policy for a point inside (or on) the sphere: every direction sees the light, so the

@@ -81,13 +81,15 @@ public:
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) return c.fail(Status::not_finite);
     if (!(r > 0)) return c.fail(Status::nonpositive_radius);
     if (!c.set_normal(n)) return c;
-    // In units of m = max |(c - p) / 2|: neither the offset nor d^2 - r^2 can over- or
-    // underflow (unscaled, (d - r)(d + r) underflowed to 0 for d ~ 1e-200 and gave
-    // alpha = pi/2 for a tiny light).
-    const Vec3<double> h = 0.5 * cd - 0.5 * pd;
-    const double m = ::fmax(::fabs(h.x), ::fmax(::fabs(h.y), ::fabs(h.z)));
-    const Vec3<double> e = m > 0 ? Vec3<double>{h.x / m, h.y / m, h.z / m} : h;
-    const double d = length(e), rs = r / m / 2; // d in [1, sqrt 3] unless m = 0
+    // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
+    // (d - r)(d + r) underflowed to 0 for d ~ 1e-200 and gave alpha = pi/2 for a tiny
+    // light). Halved only if c - p overflows (halving loses the bits of denormals).
+    Vec3<double> v = cd - pd;
+    double rv = r;
+    if (!is_finite(v)) v = 0.5 * cd - 0.5 * pd, rv = 0.5 * r;
+    const double m = ::fmax(::fabs(v.x), ::fmax(::fabs(v.y), ::fabs(v.z)));
+    const Vec3<double> e = m > 0 ? Vec3<double>{v.x / m, v.y / m, v.z / m} : v;
+    const double d = length(e), rs = rv / m; // d in [1, sqrt 3] unless m = 0
     if (!(d > rs)) {
       c.geo_ = make_inside_geometry();
       c.frame_.x = detail::any_orthonormal(c.frame_.z);
@@ -96,7 +98,7 @@ public:
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
     const double cad = ::sqrt((d - rs) * (d + rs));
-    c.set_direction((1 / d) * e, ::atan2(rs, cad));
+    c.set_direction((1 / d) * e, ::atan2(rs, cad), rs / d, cad / d);
     return c;
   }
 
@@ -111,7 +113,7 @@ public:
     const Vec3<double> ud = detail::normalized(dd);
     if (!(length(ud) > 0.5)) return c.fail(Status::degenerate_direction);
     if (!c.set_normal(n)) return c;
-    c.set_direction(ud, a);
+    c.set_direction(ud, a, ::sin(a), ::cos(a));
     return c;
   }
 
@@ -206,22 +208,31 @@ private:
     return true;
   }
 
-  // Unit direction c to the cap centre: builds x, y and the local geometry of half-angle
-  // alpha. The angles are the master copy: the geometry is exactly make_cap_geometry(alpha,
-  // beta), with sines and cosines recomputed from them. Reusing the world-space sines and
-  // cosines instead mixes two roundings of the same angle; where a cosine is tiny (beta or
-  // alpha within 1e-13 of pi/2) that moved the tangency point (xl, yl) off the unit circle
-  // and broke area preservation by percents.
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha) {
+  // Unit direction c to the cap centre: builds x, y and the local geometry, given alpha with
+  // its sine and cosine. The world-space sines and cosines are the master copy, and the
+  // differences of angles come from them (detail::angle_difference): a cap centred exactly
+  // on the normal has cos(beta) = 0 here, where cos(double(pi/2)) = 6e-17 would move a
+  // tiny cap off its centre, and a cosine rounded from an angle near pi/2 would move the
+  // tangency point off the unit circle.
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double alpha, double sa, double ca) {
+    // c in a basis (t1, t2, n) orthonormal to rounding: cos(beta) is the length of its
+    // tangential part, from dot products (exact 0 when c is along n), and x its direction.
+    // (Subtracting (c.n) n from c instead leaves rounding noise along n when c is within an
+    // ulp of n, which no Gram-Schmidt pass can make orthogonal.)
+    const Vec3<double> t1 = detail::any_orthonormal(frame_.z), t2 = cross(frame_.z, t1);
+    const double a = dot(c, t1), b = dot(c, t2);
     const double sb0 = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
-    const Vec3<double> proj = c - sb0 * frame_.z;
-    const double cb0 = length(proj);
-    frame_.x = cb0 > 1e-300 ? (1 / cb0) * proj : detail::any_orthonormal(frame_.z);
-    // a second Gram-Schmidt pass: proj loses orthogonality when c is nearly along n
-    frame_.x = detail::normalized(frame_.x - dot(frame_.x, frame_.z) * frame_.z);
+    const double cb0 = ::hypot(a, b);
+    frame_.x = cb0 > 0 ? (a / cb0) * t1 + (b / cb0) * t2 : t1;
     frame_.y = cross(frame_.z, frame_.x);
-    geo_ = make_cap_geometry(alpha, ::atan2(sb0, cb0), &status_);
+    // (sin, cos) of beta normalised to the unit circle, and of alpha
+    const double nb = 1 / ::sqrt(sb0 * sb0 + cb0 * cb0), na = 1 / ::sqrt(sa * sa + ca * ca);
+    const double sb = sb0 * nb, cb = cb0 * nb;
+    double beta = ::atan2(sb0, cb0);
+    status_ = detail::check_angles(&alpha, &beta);
     if (status_ != Status::ok) return;
+    geo_ = detail::build_cap_geometry(alpha, beta, sa * na, ca * na, sb, cb,
+                                      detail::angle_difference(sa * na, ca * na, sb, cb));
     check_representable();
   }
 
