@@ -223,7 +223,7 @@ private:
     const double a = dot(c, t1), b = dot(c, t2);
     const double sb0 = ::fmax(-1.0, ::fmin(1.0, dot(frame_.z, c)));
     const double cb0 = ::hypot(a, b);
-    frame_.x = cb0 > 0 ? (a / cb0) * t1 + (b / cb0) * t2 : t1;
+    frame_.x = cb0 > 0 ? detail::normalized(a * t1 + b * t2) : t1; // a, b may be denormal
     frame_.y = cross(frame_.z, frame_.x);
     // (sin, cos) of beta normalised to the unit circle, and of alpha
     const double nb = 1 / ::sqrt(sb0 * sb0 + cb0 * cb0), na = 1 / ::sqrt(sa * sa + ca * ca);
