@@ -89,8 +89,11 @@ void run(Reader& r, int kind, Map map) {
     cap = ProjectedCap<T>::local(alpha, beta);
     twin = ProjectedCap<double>::local(double(alpha), double(beta));
     ref = local_reference(alpha, beta);
+    // the documented range, with its 1e-7 allowance for pi/2 rounded to T (float's nearest
+    // pi/2 is 4.4e-8 above it)
+    const double limit = kHalfPi + 1e-7;
     expect_valid = std::isfinite(alpha) && std::isfinite(beta) && alpha >= 0 &&
-                   double(alpha) <= kHalfPi && std::fabs(double(beta)) <= kHalfPi;
+                   double(alpha) <= limit && std::fabs(double(beta)) <= limit;
   } else if (kind == 1) {
     const Vec3<T> c = r.vec<T>();
     const T rad = r.get<T>();

@@ -198,9 +198,10 @@ inline bool periodic_t(const CapGeometry& g, Map map) {
 // Backward error of the inverse at direction w (of a cap of type T, machine epsilon eps).
 // Where the map is not one-to-one (a zero-width chord at t = 0 or 1, the radial centre
 // s = 0, a cusp), u is not a function of the direction: any preimage is a correct inverse.
-// Then v = invert(w) must be within 64 ulps (in u) of a preimage of w: |sample(v) - w| must
-// not exceed what moving v by 64 ulps does to sample(v) (reach), plus the rounding of w to
-// T. In the double twin: the core computes in double, T only rounds the result.
+// Then v = invert(w) must be within 64 ulps of T (in u: the inverse returns T) of a
+// preimage of w: |sample(v) - w| must not exceed what moving v by 64 T-ulps does to
+// sample(v) (reach), plus the rounding of w to T. In the double twin: the core computes
+// in double, T only rounds the result.
 struct BackwardError {
   double error, tolerance;
 };
@@ -208,7 +209,7 @@ inline BackwardError inverse_backward_error(const ProjectedCap<double>& twin, Ma
                                             Vec3<double> w, double eps) {
   const Vec2<double> v = twin.invert(map, w);
   const Vec3<double> wv = twin.sample(map, v).direction;
-  const double du = 64 * 2.220446049250313e-16;
+  const double du = 64 * eps;
   double reach = 0;
   for (int axis = 0; axis < 2; ++axis)
     for (double sign : {-1.0, 1.0}) {
