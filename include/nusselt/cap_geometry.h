@@ -94,10 +94,9 @@ struct CapGeometry {
   double parallel_switch = 0;          // ellipse+lune: area of the band 0 <= y <= yl (upper half)
   double radial_switch = 0;            // ellipse+lune: sector area up to phi_l
   double radial_switch_angle = 0;      // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
-  double radial_switch_rest =
-      0; // ellipse+lune: ellipse sector beyond it, (pi - theta'_l) ax ay / 2
-  double projected_solid_angle = 0; // F = 2 (E + L)
-  double solid_angle = 0;           // 2 pi (1 - cos alpha)
+  double radial_switch_rest = 0;       // ellipse+lune: (pi - theta'_l) ax ay / 2 beyond it
+  double projected_solid_angle = 0;    // F = 2 (E + L)
+  double solid_angle = 0;              // 2 pi (1 - cos alpha)
 
   NUSSELT_HOST_DEVICE bool visible() const {
     return config != Configuration::invalid && config != Configuration::invisible;
