@@ -12,12 +12,14 @@
 //   inverse       |invert(direction) - u| > tol(u), tol scaled by the map's local
 //                 conditioning (1 / smallest singular value of d direction / d u), and,
 //                 where u is not determined by the direction (the map is not one-to-one
-//                 there), |sample(invert(direction)) - direction| > 64 (eps_T + 1e-15)
+//                 there), the backward error: |sample(invert(direction)) - direction| >
+//                 64 (eps_T + 1e-15) + 4 x how far 64 T-ulps of u move the sample there
 // and measures the area-preservation error | |dw/ds x dw/dt| pdf - 1 | by finite differences
 // (double caps, interior u only).
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include <nusselt/nusselt.h>
