@@ -5,12 +5,13 @@ include(GoogleTest)
 add_executable(nusselt_core_tests
   reference_integral.cpp
   test_geometry.cpp
+  test_heights.cpp
   test_maps.cpp
   test_uniformity.cpp
   test_world.cpp)
 # nusselt::selftest: the invariant checks shared with `nusselt selftest` and the fuzzers
 target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common nusselt::selftest
-  GTest::gtest_main nusselt_warnings)
+  GTest::gtest_main nusselt_warnings quadmath)
 gtest_discover_tests(nusselt_core_tests DISCOVERY_TIMEOUT 60)
 
 # Black-box tests of the command line: one GoogleTest harness that runs the executable.

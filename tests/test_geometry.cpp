@@ -196,8 +196,8 @@ std::vector<double> dense(double lo, double hi, int n, std::initializer_list<dou
 TEST(FastMath, SinCosOnMinusPiToPiWithinTheirBounds) {
   const double q = kHalfPi;
   double es = 0, ec = 0, eo = 0;
-  for (double x :
-       dense(-kPi - 0.3, kPi + 0.3, 2000000, {0, q / 2, q, 1.5 * q, 2 * q, -q, -2 * q})) {
+  for (double x : dense(-kPi - 0.3, kPi + 0.3, 2000000,
+                        {0, 0.0625, -0.0625, q / 2, q, 1.5 * q, 2 * q, -q, -2 * q})) {
     const detail::SinCos sc = detail::sin_cos(x);
     const long double lx = x;
     es = std::fmax(es, ulps(sc.sin, sinl(lx)));

@@ -295,16 +295,20 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
   g.ay = sa;
   g.cos2_alpha = ca * ca;
   g.sin_alpha_minus_abs_beta = sin_d;
-  const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
-  const double h = a.h, hp = a.hp;
   if (!(sin_d > 0)) { // beta >= alpha
     g.config = Configuration::ellipse;
-    g.cos_alpha_minus_cos_beta = -2 * hp * h; // 2 sin((a+b)/2) sin((b-a)/2) >= 0
+    // 2 sin((a+b)/2) sin((b-a)/2) >= 0 from exact angles; from sines and cosines, as
+    // (cos^2 a - cos^2 b) / (cos a + cos b) = sin(b - a) sin(b + a) / (cos a + cos b)
+    // (sin_d = 0: cos a = cos b, also where both cosines vanish)
+    g.cos_alpha_minus_cos_beta = ad          ? -2 * ad->hp * ad->h
+                                 : sin_d < 0 ? -sin_d * (sa * cb + ca * sb) / (ca + cb)
+                                             : 0;
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.projected_solid_angle = 2 * g.half_ellipse;
     return;
   }
-  build_partial_geometry(g, h, hp);
+  const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
+  build_partial_geometry(g, a.h, a.hp);
 }
 
 // Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the

@@ -90,7 +90,7 @@ NUSSELT_HOST_DEVICE inline Vec2<double> sweep_inverse(const CapGeometry& g, doub
 NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g, PlanePoint p) {
   const double x = g.xe + p.dx;
   const double z = ::sqrt(detail::max_of(0.0, p.z2)); // z2 >= 0 up to rounding
-  const double inv = 1 / ::sqrt(x * x + p.y * p.y + z * z);
+  const double inv = detail::inverse_length(x * x + p.y * p.y + z * z);
   return {x * inv, p.y * inv, z * inv};
 }
 

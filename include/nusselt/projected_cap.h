@@ -32,16 +32,21 @@ struct Frame {
 };
 
 namespace detail {
-// v / |v|. Outside the comfortable range of |v|^2 (normals of tiny or huge triangles) v is
+// v / |v| for |v|^2 outside the comfortable range (normals of tiny or huge triangles): v is
 // scaled first by its largest component so that |v| neither underflows nor overflows; the
 // zero vector stays zero.
-NUSSELT_HOST_DEVICE inline Vec3<double> normalized(Vec3<double> v) {
-  const double l2 = dot(v, v);
-  if (l2 >= 0x1p-900 && l2 <= 0x1p900) return (1 / ::sqrt(l2)) * v;
+NUSSELT_HOST_DEVICE inline Vec3<double> normalized_scaled(Vec3<double> v) {
   const double m = max_of(::fabs(v.x), max_of(::fabs(v.y), ::fabs(v.z)));
   if (!(m > 0)) return {0, 0, 0};
   const Vec3<double> w{v.x / m, v.y / m, v.z / m}; // not (1 / m) v: 1 / m overflows for denormal m
-  return (1 / length(w)) * w;
+  return (1 / ::sqrt(dot(w, w))) * w;
+}
+
+// v / |v| (inline: a vector already unit to rounding costs no square root, inverse_length).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE Vec3<double> normalized(Vec3<double> v) {
+  const double l2 = dot(v, v);
+  if (l2 >= 0x1p-900 && l2 <= 0x1p900) return inverse_length(l2) * v;
+  return normalized_scaled(v);
 }
 
 // Any unit vector orthogonal to unit n (Duff et al. 2017, branch on the sign of n.z).
@@ -98,11 +103,11 @@ public:
       c.fail(Status::nonpositive_radius);
     } else if (!(a <= kHalfPi)) {
       c.fail(Status::alpha_out_of_range);
-    } else if (!(length(ud) > 0.5)) {
+    } else if (!(dot(ud, ud) > 0.25)) {
       c.fail(Status::degenerate_direction);
     } else if (normal_ok) {
-      const detail::SinCos sc = detail::sin_cos(a);
-      c.set_direction(ud, sc.sin, sc.cos);
+      const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
+      c.set_direction(ud, 1, sc.sin, sc.cos);
     }
     return c;
   }
@@ -197,7 +202,7 @@ private:
     const Vec3<double> nd = vec_cast<double>(n);
     if (!is_finite(nd)) return fail(Status::not_finite), false;
     const Vec3<double> un = detail::normalized(nd);
-    if (!(length(un) > 0.5)) return fail(Status::degenerate_normal), false;
+    if (!(dot(un, un) > 0.25)) return fail(Status::degenerate_normal), false;
     frame_.z = un;
     return true;
   }
@@ -223,20 +228,21 @@ private:
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
     const double inv = 1 / d;
-    set_direction(inv * v, rs * inv, ::sqrt((d - rs) * (d + rs)) * inv);
+    set_direction(v, inv, rs * inv, ::sqrt((d - rs) * (d + rs)) * inv);
   }
 
-  // Unit direction c to the cap centre: builds x, y and the local geometry, given the sine
-  // and cosine of alpha. The world-space sines and cosines are the master copy, and the
-  // differences of angles come from them (detail::angle_difference): a cap centred exactly
-  // on the normal has cos(beta) = 0 here, and no angle is ever formed (docs/numerics.md).
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> c, double sa, double ca) {
+  // The cap centre in direction c = inv v (|c| = 1 to rounding): builds x, y and the local
+  // geometry, given the sine and cosine of alpha. The world-space sines and cosines are the
+  // master copy, and the differences of angles come from them: a cap centred exactly on
+  // the normal has cos(beta) = 0 here, and no angle is ever formed (docs/numerics.md).
+  // v unscaled lets the dot products start before 1 / |v| is known.
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca) {
     // c in a basis (t1, t2, n) orthonormal to rounding: cos(beta) is the length of its
     // tangential part, from dot products (exact 0 when c is along n), and x its direction
     // (subtracting (c.n) n from c would leave rounding noise along n).
     const Vec3<double> t1 = detail::any_orthonormal(frame_.z), t2 = cross(frame_.z, t1);
-    const double a = dot(c, t1), b = dot(c, t2);
-    const double sb0 = detail::max_of(-1.0, detail::min_of(1.0, dot(frame_.z, c)));
+    const double a = dot(v, t1) * inv, b = dot(v, t2) * inv;
+    const double sb0 = detail::max_of(-1.0, detail::min_of(1.0, dot(frame_.z, v) * inv));
     const double ab2 = a * a + b * b;
     double cb0 = 0;
     if (ab2 >= 0x1p-1000) {
@@ -252,8 +258,10 @@ private:
       frame_.x = t1;
     }
     frame_.y = cross(frame_.z, frame_.x);
-    // (sin, cos) of beta and of alpha normalised to the unit circle
-    const double nb = 1 / ::sqrt(sb0 * sb0 + cb0 * cb0), na = 1 / ::sqrt(sa * sa + ca * ca);
+    // (sin, cos) of beta and of alpha normalised to the unit circle (both are unit to a few
+    // ulps: inverse_length's series, no square root)
+    const double nb = detail::inverse_length(sb0 * sb0 + cb0 * cb0);
+    const double na = detail::inverse_length(sa * sa + ca * ca);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
                                nullptr);

@@ -41,8 +41,9 @@ NUSSELT_HOST_DEVICE inline void onto_rim(const CapGeometry& g, bool right_rim, d
 }
 
 // Ellipse sectors in scaled coordinates, where the sector area (ax ay / 2) theta' is linear
-// in the angle theta': closed form (the caller turns the area into tp). Used by the ellipse
-// and inside cases and above the switch angle of ellipse+lune. Height: r_c^2 - r^2 =
+// in the angle theta': closed form (the caller turns the area into tp). Used above the
+// switch angle of ellipse+lune, where the ellipse crosses the horizon circle's side (the
+// whole ellipse has radial_whole_ellipse below). Height: r_c^2 - r^2 =
 // (r_c^2 - r_e^2) + (1 - s) r_e^2, with r_c - r_e = z_E^2 / (r_e + r_b).
 NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g, double s,
                                                             double tp) {
@@ -57,6 +58,22 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
   const double ze = rim_height(g, sc.one_minus_cos);
   const double width2 = ze * ze / (re + rb) * (rc + re);
   return {dx, y, ray_height2(r, rc, rb, width2 + (1 - s) * re * re)};
+}
+
+// The whole ellipse (a fully visible cap; the hemisphere seen from inside): at
+// x = xe + rho ax cos tp, y = rho ay sin tp (rho = sqrt(s)) the height is a sum of squares,
+//   z^2 = 1 - x^2 - y^2 = sin^2(a) (1 - s) + (cos(a) sin(b) - rho sin(a) cos(b) cos tp)^2,
+// and the second base is sin(b - a) + sin(a) cos(b) (1 - rho cos tp) with
+// 1 - rho cos tp = (1 - s)/(1 + rho) + rho (1 - cos tp): every term >= 0 when b >= a, so
+// z^2 is exact to a few ulps up to the rim and the horizon (docs/math.md §6).
+NUSSELT_HOST_DEVICE inline PlanePoint radial_whole_ellipse(const CapGeometry& g, double s,
+                                                           double tp) {
+  const double rho = ::sqrt(s), one_minus_s = 1 - s;
+  const SinCos sc = sin_cos(tp); // tp in [0, pi]
+  const double k = g.sin_alpha * g.cos_beta * (one_minus_s / (1 + rho) + rho * sc.one_minus_cos) -
+                   g.sin_alpha_minus_abs_beta;
+  return {rho * g.ax * sc.cos, rho * g.ay * sc.sin,
+          g.sin_alpha * g.sin_alpha * one_minus_s + k * k};
 }
 
 // Ellipse+lune below the switch angle: the sector reaches the circle. With psi the polar
@@ -157,7 +174,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
 struct RadialHalves {
   // the sector area is linear in the scaled angle: tp = pi u
   NUSSELT_HOST_DEVICE static PlanePoint whole(const CapGeometry& g, double s, SweepTarget t, int*) {
-    return radial_ellipse_sector(g, s, kPi * t.u);
+    return radial_whole_ellipse(g, s, kPi * t.u);
   }
   // Beyond the switch, the area still to sweep decides and gives the angle, counted back
   // from pi: a thin ellipse (ax -> 0) makes (area - switch) / (ax ay) all rounding error.

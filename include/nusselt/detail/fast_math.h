@@ -89,6 +89,18 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   return {-sign * sr, omcr - 1, 2 - omcr}; // x = pi + r
 }
 
+// sin_cos for |x| <= 1/16 (a sun's angular radius): the series stop at x^9 and x^10, whose
+// next terms are below 2.3e-20 and 3.8e-21 relative there. Not folded into sin_cos: every
+// inlined copy there would grow by it, and GCC would stop inlining elsewhere.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos small_angle_sin_cos(double x) {
+  const double x2 = x * x;
+  const double sp = -1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880)));
+  const double cp =
+      0.5 + x2 * (-1.0 / 24 + x2 * (1.0 / 720 + x2 * (-1.0 / 40320 + x2 * (1.0 / 3628800))));
+  const double omc = x2 * cp;
+  return {x + x * x2 * sp, 1 - omc, omc};
+}
+
 // atan(x) for 0 <= x <= 1. Below 1/8 the odd series itself (through x^25: remainder
 // x^27/27 < 1e-25 relative); above it x is reduced against c = i/8 (the nearest, or the
 // one below: the reduced argument is then non-negative, no cancellation at small x) by
@@ -170,6 +182,15 @@ NUSSELT_HOST_DEVICE inline double arctan2(double y, double x) {
     r = (kHalfPi - atan_unit(ax / ay)) + half_pi_lo;
   if (x < 0) r = (kPi - r) + pi_lo;
   return y < 0 ? -r : r;
+}
+
+// 1 / sqrt(l2). Within 2^-20 of 1 (the squared length of a vector that is unit up to the
+// rounding of float or double) by the series 1 - d/2 + 3 d^2/8, d = l2 - 1 exact: the
+// remainder 5 |d|^3 / 16 is below 2^-61 and the result within 0.5 ulp, with no square
+// root or division (one correctly rounded sqrt and a division: 1 ulp). Elsewhere 1 / sqrt.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double inverse_length(double l2) {
+  const double d = l2 - 1;
+  return ::fabs(d) <= 0x1p-20 ? 1 + d * (-0.5 + 0.375 * d) : 1 / ::sqrt(l2);
 }
 
 // asin(x) for |x| <= 1 (NaN otherwise) as atan2(x, sqrt((1 - x)(1 + x))): 1 - x is exact

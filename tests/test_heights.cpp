@@ -1,0 +1,98 @@
+// The height z^2 = 1 - x^2 - y^2 of the radial map's whole-ellipse points (radial_map.h,
+// radial_whole_ellipse; docs/math.md §6) against 113-bit arithmetic: near the horizon and the
+// rim of a sun-sized cap z^2 is ~1e-12 while x^2 + y^2 ~ 1, so double would keep nothing of
+// it and long double (64 bits) about 1e-7; __float128 keeps ~1e-22 relative.
+#include <quadmath.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <nusselt/nusselt.h>
+
+namespace {
+
+using namespace nusselt;
+using q = __float128;
+
+// Relative error of a double against the quad reference, in ulps of the reference, less the
+// reference's own absolute error (1 - x^2 - y^2 in quad: ~1e-33).
+double rel_ulps(double got, q ref) {
+  const q err = fabsq(q(got) - ref) - q(1e-32);
+  if (!(err > 0)) return 0;
+  return ref == 0 ? 1e300 : double(err / fabsq(ref)) / 2.220446049250313e-16;
+}
+
+struct Worst {
+  double z2 = 0, dx = 0, y = 0;
+};
+
+// The map's point for (s, t) against the exact point of the exact angles: the angle tp is the
+// one the map uses (kPi * |2t - 1|, rounded), so the comparison measures the height formula and
+// not the rounding of its argument.
+Worst check_cap(double alpha, double beta) {
+  const CapGeometry g = make_cap_geometry(alpha, beta);
+  EXPECT_EQ(g.config, Configuration::ellipse) << alpha << " " << beta;
+  const q ca = cosq(alpha), sa = sinq(alpha), cb = cosq(beta), sb = sinq(beta);
+  std::vector<double> ss = {0, 0x1p-40, 1e-9, 0.25, 0.5, 0.9, 1 - 1e-9, 1 - 0x1p-40, 1};
+  std::vector<double> ts = {0.5, 0.5 + 1e-12, 0.5 + 1e-6, 0.6, 0.75, 0.9, 1 - 1e-9, 1, 0.25, 0};
+  Worst w;
+  for (double s : ss)
+    for (double t : ts) {
+      const PlanePoint p = radial_map(g, s, t);
+      const double tp = kPi * std::fabs(2 * t - 1);
+      const q rho = sqrtq(q(s));
+      const q dx = rho * sa * sb * cosq(q(tp)), y = rho * sa * sinq(q(tp));
+      const q x = ca * cb + dx;
+      const q z2 = 1 - x * x - y * y;
+      w.z2 = std::max(w.z2, rel_ulps(p.z2, z2));
+      if (fabsq(dx) > q(1e-300)) w.dx = std::max(w.dx, rel_ulps(p.dx, dx));
+      if (fabsq(y) > q(1e-300)) w.y = std::max(w.y, rel_ulps(std::fabs(p.y), fabsq(y)));
+    }
+  return w;
+}
+
+TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  const double sun = 0.00465;
+  struct Case {
+    double alpha, beta;
+  };
+  const std::vector<Case> cases = {
+      {sun, sun},                       // sun touching the horizon
+      {sun, std::nextafter(sun, 1.0)},  // one ulp above it
+      {sun, sun + 1e-12},               // the rim 1e-12 rad above the horizon
+      {sun, sun + 1e-6},                // ...
+      {sun, 0.3},                       // sun well above
+      {sun, kHalfPi},                   // sun at the zenith
+      {1e-8, 1e-8},                     // tiny cap on the horizon
+      {0.3, 0.3 + 1e-9},                // medium cap just above the horizon
+      {0.3, 1.0},                       // medium cap
+      {1.2, 1.2},                       // large cap on the horizon
+      {1.5, kHalfPi},                   // near-hemisphere cap at the zenith
+      {kHalfPi - 1e-9, kHalfPi},        // hemisphere less 1e-9
+      {1.0, kHalfPi - 1e-12},           // cap a hair off the zenith
+  };
+  for (const Case& c : cases) {
+    const Worst w = check_cap(c.alpha, c.beta);
+    SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
+    // every term of z^2 is positive: a few roundings each (measured: z^2 <= 2.8 ulps, dx and
+    // y <= 1.3; the sector formula of ellipse+lune gives <= 3.1 here, 1 - x^2 - y^2 1e27)
+    EXPECT_LE(w.z2, 6.0);
+    EXPECT_LE(w.dx, 4.0);
+    EXPECT_LE(w.y, 4.0);
+  }
+}
+
+// The hemisphere seen from inside the sphere (unit disk about the normal): z^2 = 1 - s.
+TEST(Heights, InsideTheSphereHeightIsOneMinusS) {
+  const CapGeometry g = make_inside_geometry();
+  for (double s : {0.0, 1e-9, 0.5, 1 - 1e-12, 1.0})
+    for (double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+      const PlanePoint p = radial_map(g, s, t);
+      EXPECT_LE(rel_ulps(p.z2, 1 - q(s)), 1.0) << s << " " << t;
+    }
+}
+
+} // namespace
