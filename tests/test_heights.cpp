@@ -60,19 +60,19 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
     double alpha, beta;
   };
   const std::vector<Case> cases = {
-      {sun, sun},                       // sun touching the horizon
-      {sun, std::nextafter(sun, 1.0)},  // one ulp above it
-      {sun, sun + 1e-12},               // the rim 1e-12 rad above the horizon
-      {sun, sun + 1e-6},                // ...
-      {sun, 0.3},                       // sun well above
-      {sun, kHalfPi},                   // sun at the zenith
-      {1e-8, 1e-8},                     // tiny cap on the horizon
-      {0.3, 0.3 + 1e-9},                // medium cap just above the horizon
-      {0.3, 1.0},                       // medium cap
-      {1.2, 1.2},                       // large cap on the horizon
-      {1.5, kHalfPi},                   // near-hemisphere cap at the zenith
-      {kHalfPi - 1e-9, kHalfPi},        // hemisphere less 1e-9
-      {1.0, kHalfPi - 1e-12},           // cap a hair off the zenith
+      {sun, sun},                      // sun touching the horizon
+      {sun, std::nextafter(sun, 1.0)}, // one ulp above it
+      {sun, sun + 1e-12},              // the rim 1e-12 rad above the horizon
+      {sun, sun + 1e-6},               // ...
+      {sun, 0.3},                      // sun well above
+      {sun, kHalfPi},                  // sun at the zenith
+      {1e-8, 1e-8},                    // tiny cap on the horizon
+      {0.3, 0.3 + 1e-9},               // medium cap just above the horizon
+      {0.3, 1.0},                      // medium cap
+      {1.2, 1.2},                      // large cap on the horizon
+      {1.5, kHalfPi},                  // near-hemisphere cap at the zenith
+      {kHalfPi - 1e-9, kHalfPi},       // hemisphere less 1e-9
+      {1.0, kHalfPi - 1e-12},          // cap a hair off the zenith
   };
   for (const Case& c : cases) {
     const Worst w = check_cap(c.alpha, c.beta);

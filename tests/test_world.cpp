@@ -304,4 +304,3 @@ TEST(World, TinyLuneOnTheHorizonInvertsInWorldSpace) {
     EXPECT_EQ(res.flags & selftest::kFailureFlags, 0u) << map_name(m) << " " << res.inverse_ratio;
   }
 }
-

@@ -18,6 +18,14 @@
 #define NUSSELT_INLINE inline
 #endif
 
+// For the refusal paths of the set-ups: without it GCC guessed the valid path cold, laid it
+// out for size and called libm's sqrt there instead of inlining sqrtsd.
+#if defined(__GNUC__) && !defined(__CUDACC__)
+#define NUSSELT_COLD __attribute__((cold, noinline))
+#else
+#define NUSSELT_COLD
+#endif
+
 #define NUSSELT_VERSION_MAJOR 0
 #define NUSSELT_VERSION_MINOR 1
 #define NUSSELT_VERSION_PATCH 0

@@ -89,8 +89,9 @@ NUSSELT_HOST_DEVICE inline Vec2<double> sweep_inverse(const CapGeometry& g, doub
 // coordinates (it changes no component by more than an ulp of the largest one).
 NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g, PlanePoint p) {
   const double x = g.xe + p.dx;
-  const double z = ::sqrt(detail::max_of(0.0, p.z2)); // z2 >= 0 up to rounding
-  const double inv = detail::inverse_length(x * x + p.y * p.y + z * z);
+  const double z2 = detail::max_of(0.0, p.z2); // z2 >= 0 up to rounding
+  // the length from z2, not z: the correction is computed beside the square root
+  const double z = ::sqrt(z2), inv = detail::inverse_length(x * x + p.y * p.y + z2);
   return {x * inv, p.y * inv, z * inv};
 }
 

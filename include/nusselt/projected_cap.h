@@ -107,7 +107,7 @@ public:
       c.fail(Status::degenerate_direction);
     } else if (normal_ok) {
       const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
-      c.set_direction(ud, 1, sc.sin, sc.cos);
+      c.set_direction(ud, 1, sc.sin, sc.cos, sc.cos * sc.cos);
     }
     return c;
   }
@@ -190,7 +190,7 @@ public:
 
 private:
   // Records a refused set-up. The frame is kept: sample() on it returns the normal.
-  NUSSELT_HOST_DEVICE void fail(Status s) {
+  NUSSELT_HOST_DEVICE NUSSELT_COLD void fail(Status s) {
     status_ = s;
     geo_ = CapGeometry{};
   }
@@ -227,41 +227,56 @@ private:
       return;
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
-    const double inv = 1 / d;
-    set_direction(v, inv, rs * inv, ::sqrt((d - rs) * (d + rs)) * inv);
+    const double inv = 1 / d, dd = (d - rs) * (d + rs);
+    set_direction(v, inv, rs * inv, ::sqrt(dd) * inv, dd * (inv * inv));
   }
 
   // The cap centre in direction c = inv v (|c| = 1 to rounding): builds x, y and the local
   // geometry, given the sine and cosine of alpha. The world-space sines and cosines are the
   // master copy, and the differences of angles come from them: a cap centred exactly on
   // the normal has cos(beta) = 0 here, and no angle is ever formed (docs/numerics.md).
-  // v unscaled lets the dot products start before 1 / |v| is known.
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca) {
-    // c in a basis (t1, t2, n) orthonormal to rounding: cos(beta) is the length of its
-    // tangential part, from dot products (exact 0 when c is along n), and x its direction
-    // (subtracting (c.n) n from c would leave rounding noise along n).
-    const Vec3<double> t1 = detail::any_orthonormal(frame_.z), t2 = cross(frame_.z, t1);
-    const double a = dot(v, t1) * inv, b = dot(v, t2) * inv;
-    const double sb0 = detail::max_of(-1.0, detail::min_of(1.0, dot(frame_.z, v) * inv));
-    const double ab2 = a * a + b * b;
-    double cb0 = 0;
-    if (ab2 >= 0x1p-1000) {
-      cb0 = ::sqrt(ab2);
-      // normalised by its own length: t1, t2 are orthonormal only to rounding, so 1 / cb0
-      // would leave |x| a few ulps off 1 (and world directions with it)
-      const Vec3<double> xv = a * t1 + b * t2;
+  // v unscaled lets the dot products start before 1 / |v| is known; ca2 = cos^2(alpha), known
+  // before the square root that gives ca (the unit-circle corrections below are computed
+  // beside the square roots, not after them: they are on the path to every sample).
+  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca,
+                                         double ca2) {
+    // cos(beta) |v| is the length of the tangential part of v, |v x n|, and x its direction,
+    // n x (v x n) (subtracting (v.n) n from v would leave rounding noise along n; n x m is
+    // orthogonal to n to an ulp whatever the noise in m). Both come from n and v alone, so
+    // cos(beta) is on the path to the samples without the tangent basis below.
+    const Vec3<double> n = frame_.z;
+    const Vec3<double> m = cross(v, n);
+    const double m2 = dot(m, m), m2s = m2 * (inv * inv); // m2s = cos^2(beta)
+    const double sb0 = detail::max_of(-1.0, detail::min_of(1.0, dot(n, v) * inv));
+    double cb0 = 0, cb2 = m2s;
+    if (m2 >= 0x1p-1000 && m2s >= 0x1p-1000) {
+      cb0 = ::sqrt(m2) * inv;
+      // normalised by its own length: 1 / |m| would leave |x| a few ulps off 1 (and world
+      // directions with it)
+      const Vec3<double> xv = cross(n, m);
       frame_.x = (1 / ::sqrt(dot(xv, xv))) * xv;
-    } else if (a != 0 || b != 0) { // a, b may be denormal
-      cb0 = ::hypot(a, b);
-      frame_.x = detail::normalized(a * t1 + b * t2);
     } else {
-      frame_.x = t1;
+      // tangential part below 2^-500 of |v| (or of a tiny |v|): in a basis (t1, t2, n)
+      // orthonormal to rounding, from the unit centre (exact 0 when it lies along n)
+      const Vec3<double> t1 = detail::any_orthonormal(n), t2 = cross(n, t1);
+      const double a = dot(v, t1) * inv, b = dot(v, t2) * inv;
+      cb2 = a * a + b * b;
+      if (cb2 >= 0x1p-1000) {
+        cb0 = ::sqrt(cb2);
+        const Vec3<double> xv = a * t1 + b * t2;
+        frame_.x = (1 / ::sqrt(dot(xv, xv))) * xv;
+      } else if (a != 0 || b != 0) { // a, b may be denormal
+        cb0 = ::hypot(a, b);
+        frame_.x = detail::normalized(a * t1 + b * t2);
+      } else {
+        frame_.x = t1;
+      }
     }
-    frame_.y = cross(frame_.z, frame_.x);
+    frame_.y = cross(n, frame_.x);
     // (sin, cos) of beta and of alpha normalised to the unit circle (both are unit to a few
     // ulps: inverse_length's series, no square root)
-    const double nb = detail::inverse_length(sb0 * sb0 + cb0 * cb0);
-    const double na = detail::inverse_length(sa * sa + ca * ca);
+    const double nb = detail::inverse_length(sb0 * sb0 + cb2); // cb2 = cb0^2 to rounding
+    const double na = detail::inverse_length(sa * sa + ca2);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
                                nullptr);
