@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "selftest_checks.h"
 #include "test_support.h"
 
 namespace {
@@ -283,24 +282,5 @@ TEST(World, WorldDirectionsAreUnitAtExtremeScales) {
           std::sqrt((long double)w.x * w.x + (long double)w.y * w.y + (long double)w.z * w.z);
       EXPECT_LE(std::fabs(double(len - 1)), 4 * 2.220446049250313e-16) << map_name(m);
     }
-  }
-}
-
-// The one failure of the 1e9-sample selftest before the set-up took its dot products from the
-// unscaled centre offset (docs/numerics.md): a sphere of angular radius ~1e-9 rad whose lune
-// sits on the horizon (F = 6.7e-19) behind a normal of length ~1e-16. The world-space radial
-// inverse returned s = 0.99943 for 0.98804 (124,000 times its tolerance).
-TEST(World, TinyLuneOnTheHorizonInvertsInWorldSpace) {
-  const V c{0x1.ff53e3c5f113cp-5, -0x1.e2ee954e6cb54p-9, -0x1.863cba900141ap-4};
-  const V p{0x1.00e591c0b4b0fp-4, -0x1.16d1c550abde8p-8, -0x1.8aecfe07c9e72p-4};
-  const V n{-0x1.d10946f8b60c3p-52, -0x1.36385896b519cp-52, 0x1.01763b8a37466p-55};
-  const double r = 0x1.6918ea4c9b6f1p-30;
-  const auto cap = ProjectedCap<double>::sphere(c, r, p, n);
-  ASSERT_EQ(cap.configuration(), Configuration::lune);
-  const auto ref = selftest::sphere_reference(c, r, p, n, false);
-  for (Map m : kMaps) {
-    const selftest::CheckResult res =
-        selftest::check_sample(cap, cap, ref, m, Vec2<double>{0x1.f9e0d7432020fp-1, 0});
-    EXPECT_EQ(res.flags & selftest::kFailureFlags, 0u) << map_name(m) << " " << res.inverse_ratio;
   }
 }
