@@ -55,7 +55,7 @@ protected:
     }
     const auto ds = s.cap.sample(map_, Vec2<double>{u.x, u.y});
     if (!(ds.pdf > 0)) return false;
-    *w = normalize(from_core(ds.direction));
+    *w = from_core(ds.direction); // unit to 4 ulps (nusselt selftest, not_unit), as the cone's
     *pdf = ds.pdf;
     return true;
   }

@@ -28,11 +28,12 @@ public:
       s->configuration = int(s->inside ? Configuration::inside : Configuration::invisible);
       return;
     }
-    if (s->inside) { // cosine-weighted hemisphere, as the core does it
+    if (s->inside || map_ != Map::cone) { // the core's own set-up (inside: the hemisphere)
       s->cap = make_cap();
       finish_projected(need_weight, s);
       return;
     }
+    // the cone's: its axis and 1 - cos(alpha), nothing the projected maps would use
     const double sin_a = r / d, cos_a = std::sqrt((d - r) * (d + r)) / d;
     prepare_cap(sp, v / d, sin_a, sin_a * sin_a / (1 + cos_a), need_weight, make_cap, s);
   }
