@@ -11,7 +11,12 @@ add_executable(nusselt_core_tests
   test_world.cpp)
 # nusselt::selftest: the invariant checks shared with `nusselt selftest` and the fuzzers
 target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common nusselt::selftest
-  GTest::gtest_main nusselt_warnings quadmath)
+  GTest::gtest_main nusselt_warnings)
+# test_heights.cpp's 113-bit reference: GCC's libquadmath (part of every Debian GCC)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_libraries(nusselt_core_tests PRIVATE quadmath)
+  target_compile_definitions(nusselt_core_tests PRIVATE NUSSELT_TEST_QUADMATH=1)
+endif()
 gtest_discover_tests(nusselt_core_tests DISCOVERY_TIMEOUT 60)
 
 # Black-box tests of the command line: one GoogleTest harness that runs the executable.

@@ -2,13 +2,14 @@
 // radial_whole_ellipse; docs/math.md §6) against 113-bit arithmetic: near the horizon and the
 // rim of a sun-sized cap z^2 is ~1e-12 while x^2 + y^2 ~ 1, so double would keep nothing of
 // it and long double (64 bits) about 1e-7; __float128 keeps ~1e-22 relative.
+#include <gtest/gtest.h>
+
+#if defined(NUSSELT_TEST_QUADMATH)
 #include <quadmath.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include <nusselt/nusselt.h>
 
@@ -96,3 +97,8 @@ TEST(Heights, InsideTheSphereHeightIsOneMinusS) {
 }
 
 } // namespace
+#else
+TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+#endif
