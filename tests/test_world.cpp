@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/rng.h"
+#include "selftest_checks.h"
 #include "test_support.h"
 
 namespace {
@@ -283,4 +284,29 @@ TEST(World, WorldDirectionsAreUnitAtExtremeScales) {
       EXPECT_LE(std::fabs(double(len - 1)), 4 * 2.220446049250313e-16) << map_name(m);
     }
   }
+}
+
+// The one failure of the 1e9-sample selftest (docs/numerics.md): a sphere of angular radius
+// 1e-6 centred 2e-15 rad below the horizon, behind a normal of length ~1e-16. Its lune's cusp
+// lies 4.7e-30 right of a 2.2e-21-wide ellipse, nearly straight above its centre; named by
+// their angle from the x axis, the rays near it were 2.2e-16 apart (the spacing of doubles
+// near pi/2), wider than the ellipse, and the world-space radial inverse on the cusp ray
+// (t = 0) returned u whose sample lay up to 1e-8 rad from the direction (47 of 120,006 points
+// of a sweep). The rays near a vertical cusp are now named by their angle from the vertical.
+TEST(World, LuneWithAVerticalCuspInvertsInWorldSpace) {
+  const V c{0x1.ff53e3c5f113cp-5, -0x1.e2ee954e6cb54p-9, -0x1.863cba900141ap-4};
+  const V p{0x1.00e591c0b4b0fp-4, -0x1.16d1c550abde8p-8, -0x1.8aecfe07c9e72p-4};
+  const V n{-0x1.d10946f8b60c3p-52, -0x1.36385896b519cp-52, 0x1.01763b8a37466p-55};
+  const double r = 0x1.6918ea4c9b6f1p-30;
+  const auto cap = ProjectedCap<double>::sphere(c, r, p, n);
+  ASSERT_EQ(cap.configuration(), Configuration::lune);
+  const auto ref = selftest::sphere_reference(c, r, p, n, false);
+  int failures = 0;
+  for (int i = 0; i <= 2000; ++i)
+    for (double t : {0.0, 1.0}) {
+      const Vec2<double> u{0.98 + 0.02 * i / 2000, t};
+      const selftest::CheckResult res = selftest::check_sample(cap, cap, ref, Map::radial, u);
+      failures += (res.flags & selftest::kFailureFlags) != 0;
+    }
+  EXPECT_EQ(failures, 0);
 }

@@ -87,6 +87,8 @@ struct CapGeometry {
   double ay2_minus_yl2 = 0;            // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
   double dxl = 0;                      // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
   double phi_l = 0;                    // its polar angle about the ellipse centre
+  double phi_l_top = 0;                // pi/2 - phi_l = atan2(dxl, yl), exact when small
+  bool lune_rays_from_top = false;     // lune: rays named by their angle from the vertical
   double psi_l = 0;                    // its polar angle about the origin
   double half_ellipse = 0;             // E: half the (visible) ellipse area
   double half_lune = 0;                // L: half the lune area
@@ -213,9 +215,15 @@ NUSSELT_HOST_DEVICE inline double circle_radius(const CapGeometry& g, double cos
 
 // Distance from the ellipse centre to the ellipse along angle theta:
 // r_e = ax / sqrt(cos^2 + sin^2(beta) sin^2).
+// Scaled by the larger of |cos| and |sin(beta) sin| where both are tiny (a ray near the
+// vertical of an ellipse thinner than 1e-150): the squares would underflow.
 NUSSELT_HOST_DEVICE inline double ellipse_radius(const CapGeometry& g, double sin_t, double cos_t) {
   if (g.ax == 0) return 0; // beta = 0: the ellipse is a segment
-  return g.ax / ::sqrt(cos_t * cos_t + g.abs_sin_beta * g.abs_sin_beta * sin_t * sin_t);
+  const double c = ::fabs(cos_t), b = g.abs_sin_beta * ::fabs(sin_t);
+  const double m = max_of(c, b);
+  if (m >= 0x1p-500) return g.ax / ::sqrt(c * c + b * b);
+  // ax = sin(alpha) |sin(beta)| may have lost its digits to underflow: from the factors
+  return g.ay * (g.abs_sin_beta / m) / ::sqrt((c / m) * (c / m) + (b / m) * (b / m));
 }
 
 // ArC(theta): sector area from the ellipse centre to the circle, angles 0..theta.
@@ -328,6 +336,8 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
   g.ay2_minus_yl2 = sqr(sb * ca / cb);
   g.dxl = ca * sb * sb / cb;
   g.phi_l = arctan2(g.yl, g.dxl);
+  g.phi_l_top = arctan2(g.dxl, g.yl);
+  g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
   g.psi_l = arctan2(g.yl, g.xl);
   g.half_lune = lune_sweep_area(g, g.yl);
   if (g.config == Configuration::ellipse_lune) {

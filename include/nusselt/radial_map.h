@@ -109,23 +109,60 @@ struct LuneRay {
   double sin_t, cos_t, rc, rb, re, width2; // width2 = r_c^2 - r_e^2; rb = backwards to circle
 };
 
-NUSSELT_HOST_DEVICE inline LuneRay lune_ray(const CapGeometry& g, double theta) {
+// The ray of direction (cos_t, sin_t).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE LuneRay lune_ray_sc(const CapGeometry& g, double sin_t,
+                                                       double cos_t) {
   LuneRay l;
-  // libm's correctly rounded sin, cos (and atan2 in the inverse): near a cusp at theta ~ pi/2
-  // of a thin ellipse, s depends on theta with a gain of ~1e5, and theta -> (x, y) -> theta
-  // must return theta to the ulp (docs/numerics.md)
-  l.sin_t = ::sin(theta);
-  l.cos_t = ::cos(theta);
+  l.sin_t = sin_t;
+  l.cos_t = cos_t;
   l.rc = circle_radius(g, l.cos_t);
   l.rb = circle_radius(g, -l.cos_t);
   l.re = ellipse_radius(g, l.sin_t, l.cos_t);
   // sin, cos of theta' (tan theta' = |sin beta| tan theta), without dividing by ax
-  const double q =
-      1 / ::sqrt(l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t);
-  const double sp = g.abs_sin_beta * l.sin_t * q, cp = l.cos_t * q;
+  // (scaled where both parts are tiny; a vertical ray on a segment ellipse, sin(beta) = 0,
+  // meets its top: theta' = pi/2)
+  double cm = l.cos_t, bm = g.abs_sin_beta * l.sin_t;
+  const double m = max_of(::fabs(cm), bm);
+  if (!(m >= 0x1p-500)) {
+    if (m > 0)
+      cm /= m, bm /= m;
+    else
+      bm = 1;
+  }
+  const double q = 1 / ::sqrt(cm * cm + bm * bm);
+  const double sp = bm * q, cp = cm * q;
   const double ze = rim_height(g, sp * sp / (1 + cp));
   l.width2 = ze * ze / (l.re + l.rb) * (l.rc + l.re);
   return l;
+}
+
+// The lune's rays by one coordinate x, increasing from the horizontal ray to the cusp ray:
+// x = theta, the angle from the x axis, or, where the cusp lies nearer the vertical than
+// the horizontal (phi_l > pi/4), x = theta - pi/2 = -(angle from the vertical). Near a
+// vertical cusp (|beta| << alpha) consecutive doubles near pi/2 are 2.2e-16 apart, which at
+// the lune's radius can be wider than the ellipse (ax = sin(alpha) |sin(beta)|): the rays
+// between them would not exist (docs/numerics.md). libm's correctly rounded sin, cos (and
+// atan2 in the inverse): near such a cusp s depends on the ray with a large gain, and
+// x -> (dx, y) -> x must return x to the ulp.
+struct LuneRange {
+  double lo, hi; // the horizontal ray and the cusp ray
+};
+
+NUSSELT_HOST_DEVICE inline LuneRange lune_range(const CapGeometry& g) {
+  return g.lune_rays_from_top ? LuneRange{-kHalfPi, -g.phi_l_top} : LuneRange{0, g.phi_l};
+}
+
+// The ray at coordinate x: one sincos, and the naming picks which is which.
+NUSSELT_HOST_DEVICE inline LuneRay lune_ray_at(const CapGeometry& g, double x) {
+  const double sx = ::sin(x), cx = ::cos(x);
+  const bool top = g.lune_rays_from_top;
+  return lune_ray_sc(g, top ? cx : sx, top ? -sx : cx);
+}
+
+// The ray coordinate of the point (dx, y), y >= 0 (atan2 with relative precision near the
+// end where the coordinate is small).
+NUSSELT_HOST_DEVICE inline double lune_ray_coordinate(const CapGeometry& g, double dx, double y) {
+  return g.lune_rays_from_top ? -::atan2(dx, y) : ::atan2(y, dx);
 }
 
 // Area of the lune between angles 0 and theta, as a sum of positive parts (the closed form
@@ -151,9 +188,11 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
                                                   double u_comp, int* it) {
   // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e' (Halley): r_c' = xe sin (1 - xe cos /
   // sqrt(1 - xe^2 sin^2)) and r_e' = r_e sin cos cos^2(beta) / (cos^2 + sin^2(beta) sin^2)
+  const LuneRange range = lune_range(g);
+  // the guess phi_l (1 - sqrt(1 - u)) in the ray coordinate: hi - phi_l sqrt(1 - u)
   const Solve r = solve_increasing_curved(
-      [&g](double theta, double* d, double* dd) {
-        const LuneRay l = lune_ray(g, theta);
+      [&g](double x, double* d, double* dd) {
+        const LuneRay l = lune_ray_at(g, x);
         *d = l.width2 / 2;
         const double root = l.rc + g.xe * l.cos_t;
         const double q = l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t;
@@ -163,9 +202,9 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
         *dd = is_finite(curv) ? curv : 0;
         return lune_sector_area(g, l);
       },
-      area, 0.0, g.phi_l, g.phi_l * (1 - ::sqrt(u_comp)), 0.0, g.half_lune);
+      area, range.lo, range.hi, range.hi - g.phi_l * ::sqrt(u_comp), 0.0, g.half_lune);
   *it = r.iterations;
-  const LuneRay l = lune_ray(g, r.x);
+  const LuneRay l = lune_ray_at(g, r.x);
   const double rad = ::sqrt(l.re * l.re + s * l.width2);
   return {rad * l.cos_t, rad * l.sin_t, ray_height2(rad, l.rc, l.rb, (1 - s) * l.width2)};
 }
@@ -224,12 +263,12 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
     // left of the ellipse's right rim (on a thin ellipse, x - xe is all rounding error),
     // it belongs to the rim (onto_rim); beyond the cusp (angles past phi_l), to the cusp ray.
     double ex = scaled_dx(g, p.dx), ey = detail::min_of(1.0, y / g.ay);
-    double angle = theta;
+    double ray = lune_ray_coordinate(g, p.dx, y);
     if (ey < 1 && !(ex >= ::sqrt((1 - ey) * (1 + ey)))) {
       onto_rim(g, true, &ex, &ey);
-      angle = arctan2(g.ay * ey, g.ax * ex);
+      ray = lune_ray_coordinate(g, g.ax * ex, g.ay * ey);
     }
-    const LuneRay l = lune_ray(g, detail::min_of(angle, g.phi_l));
+    const LuneRay l = lune_ray_at(g, detail::min_of(ray, lune_range(g).hi));
     const double rr = ::sqrt(p.dx * p.dx + y * y);
     area = lune_sector_area(g, l);
     s = l.width2 > 0 ? 1 - p.z2 / (rr + l.rb) * (l.rc + rr) / l.width2 : 0.5;
