@@ -89,12 +89,16 @@ struct Reference {
   ld setup_tol = 0;
 };
 
-// Reference of ProjectedCap<T>::local(alpha, beta).
+// Reference of ProjectedCap<T>::local(alpha, beta). The documented reading of angles within
+// 1e-7 beyond +-pi/2 (float's nearest pi/2 lies 4.4e-8 above it) as +-pi/2 is part of the
+// contract: a cap of radius 1e-125 at beta = pi/2 + 9e-8 is the cap at pi/2 (fuzz_core
+// regress-clamp-zenith).
 template <class T>
 Reference local_reference(T alpha, T beta) {
   Reference r;
-  r.centre = {std::cos(ld(beta)), 0, std::sin(ld(beta))};
-  r.alpha = ld(alpha);
+  const ld b = std::max<ld>(-ld(kHalfPi), std::min<ld>(ld(beta), ld(kHalfPi)));
+  r.centre = {std::cos(b), 0, std::sin(b)};
+  r.alpha = std::min<ld>(ld(alpha), ld(kHalfPi));
   return r;
 }
 
