@@ -16,6 +16,10 @@ std::string strategy_key(const Strategy& s) {
   return std::string(map_name(s.map)) + "_" + rd::light_selection_name(s.selection);
 }
 
+std::string entry_key(const Strategy& s, rd::SamplerKind sampler) {
+  return strategy_key(s) + "_" + rd::sampler_name(sampler);
+}
+
 const Entry* ReportResult::find(const Strategy& s, rd::SamplerKind sampler) const {
   for (const Entry& e : entries)
     if (e.strategy.map == s.map && e.strategy.selection == s.selection && e.sampler == sampler)
@@ -87,7 +91,7 @@ std::shared_ptr<const rd::Scene> plan(const ReportOptions& o, ReportResult& res)
       Entry e;
       e.strategy = st;
       e.sampler = sa;
-      e.key = strategy_key(st) + "_" + rd::sampler_name(sa);
+      e.key = entry_key(st, sa);
       res.entries.push_back(std::move(e));
     }
   }

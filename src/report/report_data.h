@@ -35,6 +35,8 @@ constexpr rd::SamplerKind kSamplers[] = {rd::SamplerKind::independent, rd::Sampl
 
 // "radial_irradiance"
 std::string strategy_key(const Strategy& s);
+// An entry's key in results.json: "radial_irradiance_sobol"
+std::string entry_key(const Strategy& s, rd::SamplerKind sampler);
 
 struct Fit {
   bool ok = false;

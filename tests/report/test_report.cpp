@@ -136,7 +136,7 @@ ReportResult synthetic() {
       Entry e;
       e.strategy = st;
       e.sampler = sa;
-      e.key = strategy_key(st) + "_" + rd::sampler_name(sa);
+      e.key = entry_key(st, sa);
       const bool cone = st.map == Map::cone, sobol = sa == rd::SamplerKind::sobol;
       const double dl = cone ? 0.1 : sobol ? 0.02 : 0.05, dr = cone ? 0.1 : sobol ? 0.3 : 0.05;
       const double cost = cone ? 1.0 : 2.0; // seconds per 16 spp
