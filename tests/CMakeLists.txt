@@ -6,13 +6,14 @@ add_executable(nusselt_core_tests
   reference_integral.cpp
   test_geometry.cpp
   test_heights.cpp
+  test_lune_area.cpp
   test_maps.cpp
   test_uniformity.cpp
   test_world.cpp)
 # nusselt::selftest: the invariant checks shared with `nusselt selftest` and the fuzzers
 target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common nusselt::selftest
   GTest::gtest_main nusselt_warnings)
-# test_heights.cpp's 113-bit reference: GCC's libquadmath (part of every Debian GCC)
+# test_heights.cpp's and test_lune_area.cpp's 113-bit reference: GCC's libquadmath (part of every Debian GCC)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_link_libraries(nusselt_core_tests PRIVATE quadmath)
   target_compile_definitions(nusselt_core_tests PRIVATE NUSSELT_TEST_QUADMATH=1)

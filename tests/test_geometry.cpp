@@ -1,5 +1,6 @@
 // Set-up: configuration classification and areas against the independent long-double
 // integral over the sphere (reference_integral.h), on a grid of > 2000 (alpha, beta).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -256,6 +257,43 @@ TEST(FastMath, MinMaxFollowFminFmax) {
         EXPECT_EQ(M, std::fmax(a, b)) << a << " " << b;
       }
     }
+}
+
+// Stopping where the steps predict an error below 1/16 ulp (converged_by_prediction) still
+// returns the root to the rounding of f: Kepler's w + sin w = c, against a 64-bit root.
+TEST(Solve, PredictedStopReturnsTheRootToAnUlp) {
+  using nusselt::detail::Solve;
+  double worst_newton = 0, worst_halley = 0;
+  long steps = 0;
+  for (int k = 1; k < 2000; ++k) {
+    const double c = (nusselt::kHalfPi + 1) * k / 2000;
+    long double ref = c / 2;
+    for (int i = 0; i < 60; ++i) ref -= (ref + sinl(ref) - c) / (1 + cosl(ref));
+    const Solve n = nusselt::detail::solve_increasing(
+        [](double w, double* d) {
+          *d = 1 + std::cos(w);
+          return w + std::sin(w);
+        },
+        c, 0.0, nusselt::kHalfPi, c / 2);
+    const Solve h = nusselt::detail::solve_increasing_curved(
+        [](double w, double* d, double* dd) {
+          *d = 1 + std::cos(w);
+          *dd = -std::sin(w);
+          return w + std::sin(w);
+        },
+        c, 0.0, nusselt::kHalfPi, c / 2);
+    const double ulp = std::nextafter(double(ref), 2.0) - double(ref);
+    worst_newton = std::max(worst_newton, double(std::fabs(n.x - ref) / ulp));
+    worst_halley = std::max(worst_halley, double(std::fabs(h.x - ref) / ulp));
+    steps += h.iterations;
+  }
+  // f rounds to an ulp of c and f' is in [1, 2]: the root is determined to about an ulp; measured
+  // 1.50 / 1.60 (1.46 / 1.41 stopping on the 8-ulp step only)
+  EXPECT_LE(worst_newton, 2.0);
+  EXPECT_LE(worst_halley, 2.0);
+  EXPECT_LE(double(steps) / 1999, 3.0); // measured 2.63 (3.31 without the predicted stop)
+  std::printf("predicted stop: worst %.2f / %.2f ulps (Newton / Halley), Halley %.3f steps\n",
+              worst_newton, worst_halley, double(steps) / 1999);
 }
 
 // The curved (Halley) solve reaches the Newton solve's root, to the stopping rule's 8 ulp,

@@ -89,7 +89,7 @@ struct CapGeometry {
   double phi_l = 0;                    // its polar angle about the ellipse centre
   double phi_l_top = 0;                // pi/2 - phi_l = atan2(dxl, yl), exact when small
   bool lune_rays_from_top = false;     // lune: rays named by their angle from the vertical
-  double psi_l = 0;                    // its polar angle about the origin
+  double psi_l = 0;                    // ellipse+lune: its polar angle about the origin
   double half_ellipse = 0;             // E: half the (visible) ellipse area
   double half_lune = 0;                // L: half the lune area
   double parallel_switch = 0;          // ellipse+lune: area of the band 0 <= y <= yl (upper half)
@@ -191,9 +191,16 @@ NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double
 
 // ApC(y) - ApE(y): area between the ellipse's right arc and the circle, heights 0..y. As
 // the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), where
-// D = ay^3 G(y/ay) - G(y) comes from its positive series (stable_math.h).
+// D = ay^3 G(y/ay) - G(y) comes from its positive series (stable_math.h). Below v = y/ay = 1/2
+// G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) comes from the same loop as D's series (no arctan).
 NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
+  if (v <= 0.5 && g.cos2_alpha > 0) {
+    const GapSeries sum = gap_series_sums(v, g.ay * g.ay);
+    const double a3 = g.ay * g.ay * g.ay;
+    return g.kappa * y + g.cos2_alpha * a3 * sum.d -
+           g.ay2_minus_ax * g.ay * (v * v * v / 6 + sum.g);
+  }
   return g.kappa * y + scaled_circle_gap_area_difference(y, g.ay, g.cos2_alpha) -
          g.ay2_minus_ax * g.ay * circle_gap_area(v);
 }
@@ -335,12 +342,19 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
   g.yl = min_of(g.ay, ::sqrt(sin_d * sin_alpha_plus_abs_beta) / cb);
   g.ay2_minus_yl2 = sqr(sb * ca / cb);
   g.dxl = ca * sb * sb / cb;
-  g.phi_l = arctan2(g.yl, g.dxl);
-  g.phi_l_top = arctan2(g.dxl, g.yl);
+  // the smaller of phi_l and pi/2 - phi_l from its own arctan, the larger as the complement
+  // (within an ulp of it, the angle being above pi/4)
   g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
-  g.psi_l = arctan2(g.yl, g.xl);
+  if (g.lune_rays_from_top) {
+    g.phi_l_top = arctan2(g.dxl, g.yl);
+    g.phi_l = kHalfPi - g.phi_l_top;
+  } else {
+    g.phi_l = arctan2(g.yl, g.dxl);
+    g.phi_l_top = kHalfPi - g.phi_l;
+  }
   g.half_lune = lune_sweep_area(g, g.yl);
   if (g.config == Configuration::ellipse_lune) {
+    g.psi_l = arctan2(g.yl, g.xl);
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, g.yl);
     g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);

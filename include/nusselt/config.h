@@ -26,6 +26,16 @@
 #define NUSSELT_COLD
 #endif
 
+// For the partial configurations' Newton loops: out of line, so that their size does not
+// push the fully visible path (sample(), the whole ellipse) out of line with them.
+#if defined(__CUDACC__)
+#define NUSSELT_NOINLINE __noinline__
+#elif defined(__GNUC__)
+#define NUSSELT_NOINLINE __attribute__((noinline))
+#else
+#define NUSSELT_NOINLINE
+#endif
+
 #define NUSSELT_VERSION_MAJOR 0
 #define NUSSELT_VERSION_MINOR 1
 #define NUSSELT_VERSION_PATCH 0

@@ -16,28 +16,31 @@ struct BandAngle {
   int iterations;
 };
 
-NUSSELT_HOST_DEVICE inline BandAngle solve_ellipse_band(double c, double c_comp) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double c, double c_comp) {
   if (!(c > 0)) return {0, 1, 0};      // bottom of the band
   if (!(c_comp > 0)) return {1, 0, 0}; // top of the ellipse
   if (c <= kHalfPi + 1) {
-    // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2]. Guess from w + sin w ~ 2w - w^3/6.
+    // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2], f'' = -sin w (Halley, from the
+    // sine the step has). Guess from w + sin w ~ 2w - w^3/6.
     const double w0 = c / 2 + c * c * c / 96;
-    const Solve r = solve_increasing(
-        [](double w, double* d) {
+    const Solve r = solve_increasing_curved(
+        [](double w, double* d, double* dd) {
           const SinCos sc = sin_cos(w);
           *d = 1 + sc.cos;
+          *dd = -sc.sin;
           return w + sc.sin;
         },
         c, 0.0, kHalfPi, w0);
     const SinCos h = sin_cos(r.x / 2);
     return {h.sin, h.cos, r.iterations};
   }
-  // Near the top use v = pi - w:  v - sin v = pi - c, a cube root at v = 0.
+  // Near the top use v = pi - w:  v - sin v = pi - c, a cube root at v = 0 (f'' = sin v).
   const double m = c_comp;
-  const Solve r = solve_increasing(
-      [](double v, double* d) {
+  const Solve r = solve_increasing_curved(
+      [](double v, double* d, double* dd) {
         const SinCos sc = sin_cos(v);
         *d = sc.one_minus_cos;
+        *dd = sc.sin;
         return x_minus_sin(v, sc.sin);
       },
       m, 0.0, kHalfPi, ::cbrt(6 * m));
@@ -78,8 +81,8 @@ NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y
   return lune_sweep_area(g, y) + 2 * ellipse_sweep_area(g, y);
 }
 
-NUSSELT_HOST_DEVICE inline PlanePoint parallel_lower_band(const CapGeometry& g, double s,
-                                                          double area, int* it) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
   const Solve r = solve_increasing(
       [&g](double y, double* d) {
         *d = lower_band_width(g, y);
@@ -96,8 +99,8 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_lower_band(const CapGeometry& g, 
 // Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
 // Guess: the area of a triangle of base yl, u = 1 - (1 - y/yl)^2, or area / kappa where that is
 // larger (the width is at most kappa, its value at y = 0, so A(y) <= kappa y: a lower bound).
-NUSSELT_HOST_DEVICE inline PlanePoint parallel_lune(const CapGeometry& g, double s, double area,
-                                                    double u_comp, int* it) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
   // f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c) (Halley's step:
   // only its shape, cancellation near the cusp costs at most a step)
   const Solve r = solve_increasing_curved(
@@ -139,8 +142,8 @@ struct ParallelHalves {
 // (s, t) in [0,1]^2 -> point of the projected region, uniformly (Jacobian F).
 // t < 1/2 maps to y < 0; u = |2t - 1| sweeps the upper half. iterations, if given,
 // receives the steps the one-dimensional inversion took.
-NUSSELT_HOST_DEVICE inline PlanePoint parallel_map(const CapGeometry& g, double s, double t,
-                                                   int* iterations = nullptr) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+parallel_map(const CapGeometry& g, double s, double t, int* iterations = nullptr) {
   return detail::sweep_map<detail::ParallelHalves>(g, s, t, iterations);
 }
 

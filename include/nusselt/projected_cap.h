@@ -125,8 +125,8 @@ public:
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
   // pdf 0 (world +z when the normal itself was invalid: not finite or of zero length). Projected
   // maps: pdf = cos(theta) / F, so Le f cos / pdf = Le f F.
-  NUSSELT_HOST_DEVICE DirectionSample<T> sample(Map map, Vec2<T> u,
-                                                int* iterations = nullptr) const {
+  NUSSELT_HOST_DEVICE NUSSELT_INLINE DirectionSample<T> sample(Map map, Vec2<T> u,
+                                                               int* iterations = nullptr) const {
     Vec3<double> w{0, 0, 1};
     double pdf = 0;
     if (iterations) *iterations = 0;
@@ -198,7 +198,7 @@ private:
   // The normal comes first, so that every refused set-up with a valid normal still returns
   // that normal from sample(). Its own failure is reported only where the other inputs pass
   // (a not-finite light outranks a degenerate normal).
-  NUSSELT_HOST_DEVICE bool set_normal(Vec3<T> n) {
+  NUSSELT_HOST_DEVICE NUSSELT_INLINE bool set_normal(Vec3<T> n) {
     const Vec3<double> nd = vec_cast<double>(n);
     if (!is_finite(nd)) return fail(Status::not_finite), false;
     const Vec3<double> un = detail::normalized(nd);

@@ -80,8 +80,8 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_whole_ellipse(const CapGeometry& g,
 // angle about the origin of the circle point, its area is Kepler's equation
 // (psi - xe sin psi)/2 = area, solved with a cubic guess (psi^3/6 + eps psi = 2 area).
 // With lambda = sqrt(s) = r / r_c: z^2 = (1 - lambda)((1 - xe^2) + lambda r_c^2).
-NUSSELT_HOST_DEVICE inline PlanePoint radial_circle_sector(const CapGeometry& g, double s,
-                                                           double area, int* it) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+radial_circle_sector(const CapGeometry& g, double s, double area, int* it) {
   const double guess = monotone_cubic_root(6 * g.eps, -12 * area);
   // f' = (1 - xe cos psi)/2, f'' = xe sin(psi)/2: Halley's step for free
   const Solve r = solve_increasing_curved(
@@ -182,10 +182,23 @@ NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const L
   return lune_sweep_area(g, ye) + we * cy / 2 + x_minus_sin(2 * arcsin(q), sin_phi) / 2;
 }
 
+// Guess for the radial lune's ray: the ray through the middle of the parallel map's chord at
+// the parallel map's guess of the height that splits off the same area (parallel_lune). The
+// two sweeps differ, but both follow the lune's shape: for a sun-sized lune at the horizon
+// the area lies within ~alpha of the vertical ray, where a guess linear in the angle
+// (phi_l (1 - sqrt(1 - u))) took 7 or more steps for 40 % of the samples.
+NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area,
+                                                    double u_comp) {
+  const double y = min_of(g.yl, max_of(g.yl * (1 - ::sqrt(u_comp)), area / g.kappa));
+  const double half = ellipse_half_width(g, y);
+  const double dx = half + ellipse_circle_gap(g, y, half, circle_at(g, y).c) / 2;
+  return g.lune_rays_from_top ? -arctan2(dx, y) : arctan2(y, dx);
+}
+
 // Lune: between the ellipse (r_e) and the circle (r_c), angles 0..phi_l; the angular
 // density (r_c^2 - r_e^2)/2 vanishes at the cusp phi_l.
-NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s, double area,
-                                                  double u_comp, int* it) {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
   // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e' (Halley): r_c' = xe sin (1 - xe cos /
   // sqrt(1 - xe^2 sin^2)) and r_e' = r_e sin cos cos^2(beta) / (cos^2 + sin^2(beta) sin^2)
   const LuneRange range = lune_range(g);
@@ -202,7 +215,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_lune(const CapGeometry& g, double s
         *dd = is_finite(curv) ? curv : 0;
         return lune_sector_area(g, l);
       },
-      area, range.lo, range.hi, range.hi - g.phi_l * ::sqrt(u_comp), 0.0, g.half_lune);
+      area, range.lo, range.hi, radial_lune_guess(g, area, u_comp), 0.0, g.half_lune);
   *it = r.iterations;
   const LuneRay l = lune_ray_at(g, r.x);
   const double rad = ::sqrt(l.re * l.re + s * l.width2);

@@ -44,7 +44,7 @@ Json outline(const CapGeometry& g, int n) {
   }
   // Tangency points (xl, +-yl): parametric ellipse angle phi_t, circle angle psi_l.
   const double phi_t = std::asin(std::fmin(1.0, g.yl / g.ay));
-  const double psi = g.psi_l;
+  const double psi = std::atan2(g.yl, g.xl);
   // Unit circle arc from -psi to +psi through (1, 0).
   for (int i = 0; i <= n; ++i) {
     const double a = -psi + 2 * psi * i / n;

@@ -55,6 +55,48 @@ NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
   return x_minus_sin(2 * phi, 2 * y * c) / 4 - x_minus_sin(phi, y);
 }
 
+// C_k / (2k + 1), with 1 - sqrt(1 - x) = sum C_k x^k: C_1 = 1/2, C_{k+1} = C_k (2k - 1) / (2k + 2).
+// Evaluated at compile time (a literal in the unrolled series below).
+NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
+  double c = 0.5;
+  for (int j = 1; j < k; ++j) c = c * (2 * j - 1) / (2 * j + 2);
+  return c / (2 * k + 1);
+}
+
+// The two positive series below v = 1/2, summed together from k = K:
+//   d = sum C_k v^(2k+1) S_k / (2k + 1)   (D(y, a) / ((1 - a^2) a^3), from k = 2)
+//   g = sum C_k v^(2k+1) / (2k + 1)       (G(v) less its first term v^3 / 6)
+// given p = v^(2K+1) and sk = S_K (S_{k+1} = 1 + a^2 S_k), unrolled with the coefficients as
+// literals: no division in the loop (two per term had made it throughput-bound). Stops when
+// a term adds less than 1e-17 of d; g's terms, relative to g >= v^3 / 6, are then smaller
+// still (by S_k 40 / (6 v^2) >= 26). v <= 1/2 needs at most 28 terms; k = 63 is never reached.
+struct GapSeries {
+  double d, g;
+};
+
+template <int K>
+NUSSELT_HOST_DEVICE NUSSELT_INLINE GapSeries gap_series(double p, double sk, double v2, double a2,
+                                                        GapSeries sum) {
+  constexpr double c = gap_series_coefficient(K);
+  const double term = c * p, dterm = term * sk;
+  sum.d += dterm;
+  sum.g += term;
+  if constexpr (K == 63) {
+    return sum;
+  } else {
+    if (dterm <= 1e-17 * sum.d) return sum;
+    return gap_series<K + 1>(p * v2, 1 + a2 * sk, v2, a2, sum);
+  }
+}
+
+// Both series from k = 2 for v <= 1/2 and a2 = a^2. One out-of-line copy: the unrolled loop
+// inlined into every sweep area grew the unit past GCC's inlining limits (sample() and the
+// normal's set-up went out of line, +18 % instructions on the whole ellipse).
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline GapSeries gap_series_sums(double v, double a2) {
+  const double v2 = v * v;
+  return gap_series<2>(v2 * v2 * v, 1, v2, a2, {0, 0});
+}
+
 // D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, given one_minus_a2 = 1 - a^2. The
 // difference of two nearly equal areas when y << a or a -> 1; its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
@@ -78,19 +120,7 @@ NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, do
                 (1 + a + a2) / (2 * (1 + a)) * arcsin(v)) -
            arcsin(v * e / (cy + a * cv)) / 2;
   }
-  // q = C_k v^(2k+1), updated by C_{k+1} / C_k = (2k - 1)/(2k + 2); the counters are
-  // doubles (no integer conversions in the loop). At most 62 terms (v <= 1/2).
-  const double v2 = v * v, a2 = a * a;
-  double q = v2 * v2 * v / 8, sk = 1, a2p = 1, sum = 0, k2 = 4; // k2 = 2k
-  for (int k = 2; k < 64; ++k, k2 += 2) {
-    const double term = q * sk / (k2 + 1);
-    sum += term;
-    if (term <= 1e-17 * sum) break;
-    q *= v2 * (k2 - 1) / (k2 + 2);
-    a2p *= a2;
-    sk += a2p;
-  }
-  return one_minus_a2 * a * a * a * sum;
+  return one_minus_a2 * a * a * a * gap_series_sums(v, a * a).d;
 }
 
 // d/dy D(y, a) = a^2 g(y/a) - g(y) = y^2 v^2 (1 - a^2) / ((1 + s_v)(1 + s_y)(s_y + s_v)),
@@ -113,6 +143,17 @@ constexpr int kMaxSolveIterations = 100;
 // Both solves stop when the step (or the bracket) is below 8 ulp of double.
 constexpr double kSolveStop = 8 * 2.220446049250313e-16;
 
+// Converged without one more evaluation: steps at least quadratically convergent (each
+// at most 2^-10 of the one before) predict the error left after the step h_n as
+// C h_n^2 with C = h_n / h_(n-1)^2 (Newton's model; Halley converges faster still). When
+// that is below 1/16 ulp of x there is nothing left to compute: the evaluation that would
+// only confirm a sub-ulp step is skipped. prev is the previous Newton/Halley step (0: none,
+// or a bisection).
+NUSSELT_HOST_DEVICE inline bool converged_by_prediction(double step, double prev, double x) {
+  const double r = step / prev;
+  return prev > 0 && r <= 0x1p-10 && step * r * r <= 0x1p-56 * ::fabs(x);
+}
+
 // Solve f(x) = target for an increasing f on [lo, hi] with Newton's method inside a
 // bracket that shrinks at every step; a step leaving the bracket is replaced by
 // bisection, so it cannot cycle. Stops when the step is below 8 ulp of x: the result is
@@ -127,6 +168,7 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
   if (!(target > f_lo)) return {lo, 0};
   if (!(target < f_hi)) return {hi, 0};
   if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
+  double prev = 0; // the last Newton/Halley step's length
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
     double d = 0, dd = 0;
     const double r = fn(x, &d, &dd) - target;
@@ -144,9 +186,18 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
       if (corr > 0.5 && corr < 2) step /= corr;
     }
     double xn = x - step;
-    // Converged: the step is below 8 ulp (the result is then at rounding level).
-    if (::fabs(xn - x) <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
-    if (!(xn > lo && xn < hi)) xn = lo + (hi - lo) / 2;       // also catches d == 0 and NaN
+    // Converged: the step is below 8 ulp (the result is then at rounding level), or the
+    // steps so far predict an error below 1/16 ulp after this one.
+    const double h = ::fabs(xn - x);
+    if (h <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
+    if (!(xn > lo && xn < hi)) {
+      xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
+      prev = 0;
+    } else if (converged_by_prediction(h, prev, xn)) {
+      return {xn, i};
+    } else {
+      prev = h;
+    }
     if (!(hi - lo > kSolveStop * ::fabs(xn))) return {xn, i}; // bracket closed
     x = xn;
   }
@@ -162,6 +213,7 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, d
   if (!(target > f_lo)) return {lo, 0};
   if (!(target < f_hi)) return {hi, 0};
   if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
+  double prev = 0; // the last Newton/Halley step's length
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
     double d = 0;
     const double r = fn(x, &d) - target;
@@ -171,8 +223,16 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, d
     else
       hi = x;
     double xn = x - r / d;
-    if (::fabs(xn - x) <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
-    if (!(xn > lo && xn < hi)) xn = lo + (hi - lo) / 2;       // also catches d == 0 and NaN
+    const double h = ::fabs(xn - x);
+    if (h <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
+    if (!(xn > lo && xn < hi)) {
+      xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
+      prev = 0;
+    } else if (converged_by_prediction(h, prev, xn)) {
+      return {xn, i};
+    } else {
+      prev = h;
+    }
     if (!(hi - lo > kSolveStop * ::fabs(xn))) return {xn, i}; // bracket closed
     x = xn;
   }

@@ -1,0 +1,100 @@
+// The lune's sweep area A(y) = ApC(y) - ApE(y) (cap_geometry.h, lune_sweep_area; docs/math.md
+// §8) against 113-bit arithmetic. A(y) is the difference of two nearly equal areas for thin
+// lunes; the core sums positive series instead (D and G below v = y/ay = 1/2, one loop), and
+// each Newton step of both maps' lune inversions evaluates it.
+#include <gtest/gtest.h>
+
+#if defined(NUSSELT_TEST_QUADMATH)
+#include <quadmath.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <nusselt/nusselt.h>
+
+namespace {
+
+using namespace nusselt;
+using q = __float128;
+
+// G(u) = \int_0^u (1 - sqrt(1 - t^2)) dt: its series below 1/8 (terms ~ 64^-k), the closed
+// form above (which loses at most ~9 of 113 bits there).
+q circle_gap_area_q(q u) {
+  if (u < q(0.125)) {
+    q c = q(0.5), p = u * u * u, sum = 0, u2 = u * u; // C_1 = 1/2, p = u^(2k+1)
+    for (int k = 1; k < 60; ++k) {
+      sum += c * p / (2 * k + 1);
+      c = c * (2 * k - 1) / (2 * k + 2);
+      p *= u2;
+    }
+    return sum;
+  }
+  return u - (u * sqrtq(1 - u * u) + asinq(u)) / 2;
+}
+
+struct Lune {
+  q area;         // A(y)
+  q cancellation; // ApC(y) / A(y): the bits the reference's own difference loses
+};
+
+// A(y) for the exact angles: ApC(y) = eps y - G(y), ApE(y) = ax ay (asin v + v sqrt(1 - v^2)) / 2.
+Lune lune_area_q(double alpha, double beta, double y) {
+  const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta));
+  const q h_a = sinq(q(alpha) / 2), h_b = sinq(q(beta) / 2);
+  const q eps = 2 * h_a * h_a + ca * 2 * h_b * h_b; // 1 - cos a cos b
+  const q ax = sa * sb, ay = sa, v = std::min(q(1), q(y) / ay);
+  const q apc = eps * q(y) - circle_gap_area_q(q(y));
+  const q ape = ax * ay * (asinq(v) + v * sqrtq(1 - v * v)) / 2;
+  return {apc - ape, apc / (apc - ape)};
+}
+
+TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
+  const double sun = 0.00465;
+  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.9, 1.3, 1.55};
+  // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
+  const std::vector<double> ratios = {-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.3, 0.8, 0.99};
+  // heights as fractions of yl: v = y / ay on both sides of the switch at 1/2
+  const std::vector<double> fractions = {1e-6, 0.01, 0.1, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 1.0};
+  double worst_series = 0, worst_closed = 0; // v <= 1/2, v > 1/2
+  int compared = 0;
+  for (double a : alphas)
+    for (double r : ratios) {
+      const double b = a * r;
+      const CapGeometry g = make_cap_geometry(a, b);
+      ASSERT_TRUE(g.config == Configuration::lune || g.config == Configuration::ellipse_lune);
+      std::vector<double> ys;
+      for (double f : fractions) ys.push_back(f * g.yl);
+      ys.push_back(0.5 * g.ay);                        // the switch itself
+      ys.push_back(std::nextafter(0.5 * g.ay, 0.0));   // just below it
+      if (0.6 * g.ay < g.yl) ys.push_back(0.6 * g.ay); // above it, where it exists
+      for (double y : ys) {
+        if (!(y > 0) || y > g.yl) continue;
+        const Lune ref = lune_area_q(a, b, y);
+        if (!(ref.cancellation < q(0x1p40))) continue; // the reference keeps < 73 bits there
+        const double got = detail::lune_sweep_area(g, y);
+        const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
+        SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
+        if (y / g.ay <= 0.5) {
+          EXPECT_LE(ulps, 8.0); // positive series: measured <= 3.3
+          worst_series = std::max(worst_series, ulps);
+        } else {
+          // a^3 G(v) - G(y) in closed form cancels by up to ~7 bits for a^2 < 3/4 (D is ~1 %
+          // of either term at v ~ 0.55, a ~ 0.8): measured <= 110 ulps (docs/numerics.md)
+          EXPECT_LE(ulps, 160.0);
+          worst_closed = std::max(worst_closed, ulps);
+        }
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 400);
+  std::printf("lune sweep area: %d heights, worst %.2f ulps (v <= 1/2), %.2f ulps (v > 1/2)\n",
+              compared, worst_series, worst_closed);
+}
+
+} // namespace
+#else
+TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+#endif
