@@ -28,13 +28,13 @@ protected:
                              : s->usable     ? Configuration::lune
                                              : Configuration::invisible);
       if (need_weight && s->usable) {
-        s->cap = make_cap();
+        s->build_cap(make_cap);
         s->weight = mean(Le_) * s->cap.projected_solid_angle();
       }
       return;
     }
     s->cone = false;
-    s->cap = make_cap();
+    s->build_cap(make_cap);
     finish_projected(need_weight, s);
   }
   // A set-up whose cap is already built (and sampled with the map in use).

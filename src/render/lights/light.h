@@ -6,6 +6,8 @@
 #pragma once
 #include <limits>
 #include <memory>
+#include <new>
+#include <type_traits>
 #include <vector>
 
 #include <nusselt/projected_cap.h>
@@ -50,6 +52,14 @@ struct LightSetup {
   bool inside = false;    // o inside a sphere light
   ConeSetup cone_setup;
   ProjectedCap<double> cap;
+  // Builds the cap in place from make() (a prvalue ProjectedCap): initialising from a prvalue
+  // elides the copy, where `cap = make()` copied all 360 bytes of it for every set-up. The
+  // cap is trivially destructible, so the old one needs no destructor call.
+  template <class Make>
+  void build_cap(const Make& make) {
+    static_assert(std::is_trivially_destructible<ProjectedCap<double>>::value);
+    ::new (&cap) ProjectedCap<double>(make());
+  }
   // Starts a set-up: clears the flags (the cap and cone are written where they are used).
   void begin() {
     ready = true, usable = false, weight = 0, configuration = -1, cone = false, inside = false;

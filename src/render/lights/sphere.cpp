@@ -29,7 +29,7 @@ public:
       return;
     }
     if (s->inside || map_ != Map::cone) { // the core's own set-up (inside: the hemisphere)
-      s->cap = make_cap();
+      s->build_cap(make_cap);
       finish_projected(need_weight, s);
       return;
     }
