@@ -201,8 +201,10 @@ NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y
     return g.kappa * y + g.cos2_alpha * a3 * sum.d -
            g.ay2_minus_ax * g.ay * (v * v * v / 6 + sum.g);
   }
-  return g.kappa * y + scaled_circle_gap_area_difference(y, g.ay, g.cos2_alpha) -
-         g.ay2_minus_ax * g.ay * circle_gap_area(v);
+  // above the switch (or a = 1): G(v) once, for D and for the last term
+  const CircleGapArea gv = circle_gap_area_parts(v);
+  return g.kappa * y + scaled_circle_gap_area_difference_above_half(y, g.ay, g.cos2_alpha, v, gv) -
+         g.ay2_minus_ax * g.ay * gv.area;
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:

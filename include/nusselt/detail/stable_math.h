@@ -50,9 +50,19 @@ NUSSELT_HOST_DEVICE inline double circle_gap(double y) {
 // G(y) = \int_0^y (1 - sqrt(1 - t^2)) dt, the area between x = 1 and the unit circle.
 // With y = sin(phi): G = (2 phi - sin 2phi)/4 - (phi - sin phi); both terms ~ phi^3, no
 // catastrophic cancellation (the closed form y - (y sqrt(1-y^2) + asin y)/2 has it).
-NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
+// G(y) with the cosine c = sqrt(1 - y^2) and the angle phi = asin(y) it is computed from
+// (callers that need them too take them from here, bit for bit the same values).
+struct CircleGapArea {
+  double c, phi, area;
+};
+
+NUSSELT_HOST_DEVICE inline CircleGapArea circle_gap_area_parts(double y) {
   const double c = ::sqrt((1 - y) * (1 + y)), phi = arctan2(y, c); // y = sin(phi)
-  return x_minus_sin(2 * phi, 2 * y * c) / 4 - x_minus_sin(phi, y);
+  return {c, phi, x_minus_sin(2 * phi, 2 * y * c) / 4 - x_minus_sin(phi, y)};
+}
+
+NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
+  return circle_gap_area_parts(y).area;
 }
 
 // C_k / (2k + 1), with 1 - sqrt(1 - x) = sum C_k x^k: C_1 = 1/2, C_{k+1} = C_k (2k - 1) / (2k + 2).
@@ -101,26 +111,26 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline GapSeries gap_series_sums(double v, 
 // difference of two nearly equal areas when y << a or a -> 1; its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
 // with 1 - sqrt(1 - x) = sum C_k x^k and S_k = 1 + a^2 + ... + a^(2k-4), has only
-// positive terms. Used below v = 1/2 (< 30 terms); above it the difference is benign
-// unless a -> 1, where it is regrouped so that every term carries the factor 1 - a^2.
-NUSSELT_HOST_DEVICE inline double scaled_circle_gap_area_difference(double y, double a,
-                                                                    double one_minus_a2) {
+// positive terms: gap_series_sums, below v = 1/2 (< 30 terms; lune_sweep_area). Above it,
+// here: the closed form, which loses up to ~7 bits for a^2 < 3/4 (tests/test_lune_area.cpp),
+// and for a -> 1 a regrouping in which every term carries the factor 1 - a^2. gv = G(v) with
+// its cosine and angle (circle_gap_area_parts(v)), which the lune's sweep area needs as well:
+// one arctan for both.
+NUSSELT_HOST_DEVICE inline double
+scaled_circle_gap_area_difference_above_half(double y, double a, double one_minus_a2, double v,
+                                             const CircleGapArea& gv) {
   if (!(one_minus_a2 > 0)) return 0; // a = 1: the two areas coincide
-  const double v = min_of(1.0, y / a);
-  if (v > 0.5 && one_minus_a2 > 0.25) return a * a * a * circle_gap_area(v) - circle_gap_area(y);
-  if (v > 0.5) {
-    // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 -
-    // a^2): a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 =
-    // (1-a^2)(1+a+a^2)/(1+a), asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
-    const double e = one_minus_a2, a2 = a * a;
-    // c_y = sqrt(1 - a^2 v^2) = sqrt(c_v^2 + v^2 (1 - a^2)): consistent with c_v even when a
-    // rounds to 1 while 1 - a^2 does not.
-    const double cv = ::sqrt((1 - v) * (1 + v)), cy = ::sqrt(cv * cv + v * v * e);
-    return e * (-a * v + a * v * (1 + a2 - a2 * v * v) / (2 * (a2 * cv + cy)) +
-                (1 + a + a2) / (2 * (1 + a)) * arcsin(v)) -
-           arcsin(v * e / (cy + a * cv)) / 2;
-  }
-  return one_minus_a2 * a * a * a * gap_series_sums(v, a * a).d;
+  if (one_minus_a2 > 0.25) return a * a * a * gv.area - circle_gap_area(y);
+  // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 -
+  // a^2): a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 =
+  // (1-a^2)(1+a+a^2)/(1+a), asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
+  const double e = one_minus_a2, a2 = a * a;
+  // c_y = sqrt(1 - a^2 v^2) = sqrt(c_v^2 + v^2 (1 - a^2)): consistent with c_v even when a
+  // rounds to 1 while 1 - a^2 does not.
+  const double cv = gv.c, cy = ::sqrt(cv * cv + v * v * e);
+  return e * (-a * v + a * v * (1 + a2 - a2 * v * v) / (2 * (a2 * cv + cy)) +
+              (1 + a + a2) / (2 * (1 + a)) * gv.phi) -
+         arcsin(v * e / (cy + a * cv)) / 2;
 }
 
 // d/dy D(y, a) = a^2 g(y/a) - g(y) = y^2 v^2 (1 - a^2) / ((1 + s_v)(1 + s_y)(s_y + s_v)),
