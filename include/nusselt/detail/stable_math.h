@@ -164,6 +164,32 @@ NUSSELT_HOST_DEVICE inline bool converged_by_prediction(double step, double prev
   return prev > 0 && r <= 0x1p-10 && step * r * r <= 0x1p-56 * ::fabs(x);
 }
 
+// The end of a step of both solves, from x to the proposed xn inside the bracket [lo, hi]
+// already shrunk by f(x): done (result x) when the step is below 8 ulp (the result is then at
+// rounding level), when the steps so far predict an error below 1/16 ulp after this one, or
+// when the bracket has closed; else the next point (xn, or the bisection where xn left the
+// bracket) and the step length for the next prediction (0 after a bisection).
+struct StepEnd {
+  bool done;
+  double x;
+};
+
+NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, double lo, double hi,
+                                                       double* prev) {
+  const double h = ::fabs(xn - x);
+  if (h <= kSolveStop * ::fabs(x)) return {true, min_of(hi, max_of(lo, xn))};
+  if (!(xn > lo && xn < hi)) {
+    xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
+    *prev = 0;
+  } else if (converged_by_prediction(h, *prev, xn)) {
+    return {true, xn};
+  } else {
+    *prev = h;
+  }
+  if (!(hi - lo > kSolveStop * ::fabs(xn))) return {true, xn}; // bracket closed
+  return {false, xn};
+}
+
 // Solve f(x) = target for an increasing f on [lo, hi] with Newton's method inside a
 // bracket that shrinks at every step; a step leaving the bracket is replaced by
 // bisection, so it cannot cycle. Stops when the step is below 8 ulp of x: the result is
@@ -195,21 +221,9 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
       const double corr = 1 - step * dd / (2 * d);
       if (corr > 0.5 && corr < 2) step /= corr;
     }
-    double xn = x - step;
-    // Converged: the step is below 8 ulp (the result is then at rounding level), or the
-    // steps so far predict an error below 1/16 ulp after this one.
-    const double h = ::fabs(xn - x);
-    if (h <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
-    if (!(xn > lo && xn < hi)) {
-      xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
-      prev = 0;
-    } else if (converged_by_prediction(h, prev, xn)) {
-      return {xn, i};
-    } else {
-      prev = h;
-    }
-    if (!(hi - lo > kSolveStop * ::fabs(xn))) return {xn, i}; // bracket closed
-    x = xn;
+    const StepEnd e = end_of_step(x, x - step, lo, hi, &prev);
+    if (e.done) return {e.x, i};
+    x = e.x;
   }
   return {x, kMaxSolveIterations};
 }
@@ -232,19 +246,9 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, d
       lo = x;
     else
       hi = x;
-    double xn = x - r / d;
-    const double h = ::fabs(xn - x);
-    if (h <= kSolveStop * ::fabs(x)) return {min_of(hi, max_of(lo, xn)), i};
-    if (!(xn > lo && xn < hi)) {
-      xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
-      prev = 0;
-    } else if (converged_by_prediction(h, prev, xn)) {
-      return {xn, i};
-    } else {
-      prev = h;
-    }
-    if (!(hi - lo > kSolveStop * ::fabs(xn))) return {xn, i}; // bracket closed
-    x = xn;
+    const StepEnd e = end_of_step(x, x - r / d, lo, hi, &prev);
+    if (e.done) return {e.x, i};
+    x = e.x;
   }
   return {x, kMaxSolveIterations};
 }
