@@ -26,8 +26,9 @@
 #define NUSSELT_COLD
 #endif
 
-// For the partial configurations' Newton loops: out of line, so that their size does not
-// push the fully visible path (sample(), the whole ellipse) out of line with them.
+// For the Newton loops (the partial configurations', the parallel map's): out of line, so
+// that their size does not push the radial map's fully visible path (ProjectedCap::sample,
+// the whole ellipse, no loop) out of line with them.
 #if defined(__CUDACC__)
 #define NUSSELT_NOINLINE __noinline__
 #elif defined(__GNUC__)
