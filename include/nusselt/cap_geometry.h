@@ -207,6 +207,15 @@ NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y
          g.ay2_minus_ax * g.ay * gv.area;
 }
 
+// First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L):
+// the triangle of base yl, yl (1 - sqrt(1 - u)), or area / kappa where that is larger (the
+// width is at most kappa, its value at y = 0, so A(y) <= kappa y: a lower bound of the root).
+// The parallel lune starts there; the radial lune starts from the ray through its chord.
+NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
+                                                    double u_comp) {
+  return max_of(g.yl * (1 - ::sqrt(u_comp)), area / g.kappa);
+}
+
 // ArC expressed through psi, the polar angle about the origin of the circle point:
 // ArC = (psi - xe sin psi)/2 = ((psi - sin psi) + eps sin psi)/2 (Kepler's equation).
 NUSSELT_HOST_DEVICE inline double circle_sector_area_psi(const CapGeometry& g, double psi,

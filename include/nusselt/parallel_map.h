@@ -97,8 +97,7 @@ parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
 }
 
 // Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
-// Guess: the area of a triangle of base yl, u = 1 - (1 - y/yl)^2, or area / kappa where that is
-// larger (the width is at most kappa, its value at y = 0, so A(y) <= kappa y: a lower bound).
+// Started from lune_height_guess.
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
   // f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c) (Halley's step:
@@ -111,7 +110,7 @@ parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* i
         *dd = is_finite(curv) ? curv : 0;
         return lune_sweep_area(g, y);
       },
-      area, 0.0, g.yl, max_of(g.yl * (1 - ::sqrt(u_comp)), area / g.kappa), 0.0, g.half_lune);
+      area, 0.0, g.yl, lune_height_guess(g, area, u_comp), 0.0, g.half_lune);
   *it = r.iterations;
   const double y = r.x, half = ellipse_half_width(g, y);
   const double c = circle_at(g, y).c;

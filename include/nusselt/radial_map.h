@@ -183,13 +183,13 @@ NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const L
 }
 
 // Guess for the radial lune's ray: the ray through the middle of the parallel map's chord at
-// the parallel map's guess of the height that splits off the same area (parallel_lune). The
+// the parallel map's guess of the height that splits off the same area (lune_height_guess). The
 // two sweeps differ, but both follow the lune's shape: for a sun-sized lune at the horizon
 // the area lies within ~alpha of the vertical ray, where a guess linear in the angle
 // (phi_l (1 - sqrt(1 - u))) took 7 or more steps for 40 % of the samples.
 NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area,
                                                     double u_comp) {
-  const double y = min_of(g.yl, max_of(g.yl * (1 - ::sqrt(u_comp)), area / g.kappa));
+  const double y = min_of(g.yl, lune_height_guess(g, area, u_comp));
   const double half = ellipse_half_width(g, y);
   const double dx = half + ellipse_circle_gap(g, y, half, circle_at(g, y).c) / 2;
   return g.lune_rays_from_top ? -arctan2(dx, y) : arctan2(y, dx);
@@ -202,7 +202,6 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
   // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e' (Halley): r_c' = xe sin (1 - xe cos /
   // sqrt(1 - xe^2 sin^2)) and r_e' = r_e sin cos cos^2(beta) / (cos^2 + sin^2(beta) sin^2)
   const LuneRange range = lune_range(g);
-  // the guess phi_l (1 - sqrt(1 - u)) in the ray coordinate: hi - phi_l sqrt(1 - u)
   const Solve r = solve_increasing_curved(
       [&g](double x, double* d, double* dd) {
         const LuneRay l = lune_ray_at(g, x);
