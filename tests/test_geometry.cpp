@@ -2,7 +2,11 @@
 // integral over the sphere (reference_integral.h), on a grid of > 2000 (alpha, beta).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
+#include <new>
+#include <string>
 #include <vector>
 
 #include "test_support.h"
@@ -125,6 +129,60 @@ TEST(Geometry, ClassifiesConfigurations) {
   EXPECT_EQ(ProjectedCap<double>::local(0.0, 1.0).configuration(), Configuration::invisible);
   EXPECT_TRUE(ProjectedCap<float>::local(0.5f, -0.6f).empty());
   EXPECT_EQ(ProjectedCap<float>::local(0.5f, -0.6f).projected_solid_angle(), 0.0f);
+}
+
+// CapGeometry has no default initialisers (a set-up writes each field once): every set-up
+// must write every field. Built twice, into storage filled with 0x00 and with 0xff bytes,
+// the two results agree byte for byte (the doubles, which come first without padding) and
+// field for field (the two one-byte fields last) only if nothing was left unwritten.
+template <class Build>
+void expect_every_field_written(const Build& build, const char* what) {
+  static_assert(offsetof(CapGeometry, lune_rays_from_top) % sizeof(double) == 0 &&
+                    offsetof(CapGeometry, config) ==
+                        offsetof(CapGeometry, lune_rays_from_top) + 1 &&
+                    sizeof(CapGeometry) <= offsetof(CapGeometry, lune_rays_from_top) + 8,
+                "CapGeometry: doubles first, then the bool and the configuration (test layout)");
+  alignas(CapGeometry) unsigned char zeros[sizeof(CapGeometry)], ones[sizeof(CapGeometry)];
+  std::memset(zeros, 0x00, sizeof zeros);
+  std::memset(ones, 0xff, sizeof ones);
+  CapGeometry* a = new (zeros) CapGeometry; // default-initialised: the bytes stay
+  CapGeometry* b = new (ones) CapGeometry;
+  build(*a);
+  build(*b);
+  EXPECT_EQ(std::memcmp(zeros, ones, offsetof(CapGeometry, lune_rays_from_top)), 0) << what;
+  EXPECT_EQ(a->lune_rays_from_top, b->lune_rays_from_top) << what;
+  EXPECT_EQ(a->config, b->config) << what;
+  EXPECT_EQ(configuration_name(a->config), std::string(what)) << what;
+}
+
+TEST(Geometry, EverySetUpWritesEveryField) {
+  struct Case {
+    double alpha, beta;
+    const char* config;
+  };
+  for (const Case c :
+       {Case{0.5, 0.7, "ellipse"}, Case{0.5, 0.2, "ellipse_lune"}, Case{0.5, -0.2, "lune"},
+        Case{0.5, -0.7, "invisible"}, Case{0.0, 0.3, "invisible"}, Case{0.00465, -0.001, "lune"}}) {
+    expect_every_field_written(
+        [&](CapGeometry& g) { ASSERT_EQ(detail::set_up_local(g, c.alpha, c.beta), Status::ok); },
+        c.config);
+    // the world-space set-ups' form: sines and cosines, half-angle sines computed inside
+    const double sa = std::sin(c.alpha), ca = std::cos(c.alpha);
+    const double sb = std::sin(c.beta), cb = std::cos(c.beta);
+    expect_every_field_written(
+        [&](CapGeometry& g) {
+          detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),
+                                     nullptr);
+        },
+        c.config);
+  }
+  expect_every_field_written([](CapGeometry& g) { detail::set_up_inside(g); }, "inside");
+  // the invalid geometry is all zeros, and so is a default ProjectedCap's
+  const CapGeometry none{};
+  EXPECT_EQ(none.config, Configuration::invalid);
+  EXPECT_EQ(none.projected_solid_angle, 0.0);
+  EXPECT_EQ(ProjectedCap<float>{}.configuration(), Configuration::invalid);
+  EXPECT_TRUE(ProjectedCap<double>{}.empty());
 }
 
 TEST(Geometry, RejectsBadLocalInput) {

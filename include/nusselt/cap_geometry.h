@@ -70,34 +70,42 @@ NUSSELT_HOST_DEVICE inline const char* status_message(Status s) {
 
 // Plane quantities (docs/math.md §3-4), with the offsets that keep small caps exact:
 // eps = 1 - xe and kappa = eps - ax never come from a subtraction of nearly equal numbers.
+// No default member initialisers, so that a set-up writes each field once: CapGeometry{} is
+// the invalid geometry (every field zero), and build_cap_geometry writes every field of a
+// default-initialised one (a zero fill of the 280 bytes first cost ~10 % of a fully visible
+// set-up and sample; tests/test_geometry.cpp checks that no field is left unwritten). The
+// doubles come first and the two one-byte fields last, with no padding between doubles.
 struct CapGeometry {
-  Configuration config = Configuration::invalid;
-  double sin_alpha = 0, cos_alpha = 1, sin_beta = 0, cos_beta = 1, abs_sin_beta = 0;
-  double one_minus_cos_alpha = 0;      // 2 sin^2(alpha/2)
-  double xe = 0;                       // ellipse centre x = cos(alpha) cos(beta)
-  double eps = 1;                      // 1 - xe
-  double one_minus_xe2 = 0;            // 1 - xe^2
-  double ax = 0, ay = 0;               // semi-axes
-  double kappa = 0;                    // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
-  double cos2_alpha = 1;               // 1 - ay^2
-  double ay2_minus_ax = 0;             // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
-  double sin_alpha_minus_abs_beta = 0; // sin(alpha - |beta|)
-  double cos_alpha_minus_cos_beta = 0; // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
-  double xl = 0, yl = 0;               // tangency point of ellipse and unit circle
-  double ay2_minus_yl2 = 0;            // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
-  double dxl = 0;                      // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
-  double phi_l = 0;                    // its polar angle about the ellipse centre
-  double phi_l_top = 0;                // pi/2 - phi_l = atan2(dxl, yl), exact when small
-  bool lune_rays_from_top = false;     // lune: rays named by their angle from the vertical
-  double psi_l = 0;                    // ellipse+lune: its polar angle about the origin
-  double half_ellipse = 0;             // E: half the (visible) ellipse area
-  double half_lune = 0;                // L: half the lune area
-  double parallel_switch = 0;          // ellipse+lune: area of the band 0 <= y <= yl (upper half)
-  double radial_switch = 0;            // ellipse+lune: sector area up to phi_l
-  double radial_switch_angle = 0;      // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
-  double radial_switch_rest = 0;       // ellipse+lune: (pi - theta'_l) ax ay / 2 beyond it
-  double projected_solid_angle = 0;    // F = 2 (E + L)
-  double solid_angle = 0;              // 2 pi (1 - cos alpha)
+  // the angles (every configuration)
+  double sin_alpha, cos_alpha, sin_beta, cos_beta, abs_sin_beta;
+  double one_minus_cos_alpha; // 2 sin^2(alpha/2)
+  double solid_angle;         // 2 pi (1 - cos alpha)
+  // the visible cap's ellipse (zero where invisible)
+  double xe;                       // ellipse centre x = cos(alpha) cos(beta)
+  double eps;                      // 1 - xe
+  double one_minus_xe2;            // 1 - xe^2
+  double ax, ay;                   // semi-axes
+  double cos2_alpha;               // 1 - ay^2
+  double sin_alpha_minus_abs_beta; // sin(alpha - |beta|)
+  double cos_alpha_minus_cos_beta; // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
+  double half_ellipse;             // E: half the (visible) ellipse area
+  double projected_solid_angle;    // F = 2 (E + L)
+  // partial visibility only (zero otherwise: clear_partial)
+  double kappa;               // eps - ax = 1 - cos(alpha - |beta|): lune width at y = 0
+  double ay2_minus_ax;        // ay^2 - ax = sin(alpha) (sin(alpha) - |sin(beta)|)
+  double xl, yl;              // tangency point of ellipse and unit circle
+  double ay2_minus_yl2;       // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
+  double dxl;                 // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
+  double phi_l;               // its polar angle about the ellipse centre
+  double phi_l_top;           // pi/2 - phi_l = atan2(dxl, yl), exact when small
+  double psi_l;               // ellipse+lune: its polar angle about the origin
+  double half_lune;           // L: half the lune area
+  double parallel_switch;     // ellipse+lune: area of the band 0 <= y <= yl (upper half)
+  double radial_switch;       // ellipse+lune: sector area up to phi_l
+  double radial_switch_angle; // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
+  double radial_switch_rest;  // ellipse+lune: (pi - theta'_l) ax ay / 2 beyond it
+  bool lune_rays_from_top;    // lune: rays named by their angle from the vertical
+  Configuration config;
 
   NUSSELT_HOST_DEVICE bool visible() const {
     return config != Configuration::invalid && config != Configuration::invisible;
@@ -300,6 +308,15 @@ NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca
 // the partial configurations compute their tangency point and areas here, once.
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp);
 
+// The fields of partial visibility, zero (a fully visible or invisible cap).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
+  g.kappa = g.ay2_minus_ax = g.xl = g.yl = g.ay2_minus_yl2 = g.dxl = 0;
+  g.phi_l = g.phi_l_top = g.psi_l = g.half_lune = 0;
+  g.parallel_switch = g.radial_switch = g.radial_switch_angle = g.radial_switch_rest = 0;
+  g.lune_rays_from_top = false;
+}
+
+// Writes every field of g (which may be default-initialised: see CapGeometry).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
                                                            double sb, double cb, double sin_d,
                                                            const AngleDifference* ad) {
@@ -312,6 +329,10 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
   g.solid_angle = kTwoPi * g.one_minus_cos_alpha;
   if (!(sa > 0) || (sb < 0 && !(sin_d > 0))) { // alpha = 0 or beta <= -alpha
     g.config = Configuration::invisible;
+    g.xe = g.eps = g.one_minus_xe2 = g.ax = g.ay = g.cos2_alpha = 0;
+    g.sin_alpha_minus_abs_beta = g.cos_alpha_minus_cos_beta = 0;
+    g.half_ellipse = g.projected_solid_angle = 0;
+    clear_partial(g);
     return;
   }
   g.xe = ca * cb;
@@ -331,8 +352,10 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
                                              : 0;
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.projected_solid_angle = 2 * g.half_ellipse;
+    clear_partial(g);
     return;
   }
+  g.cos_alpha_minus_cos_beta = 0;
   const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
   build_partial_geometry(g, a.h, a.hp);
 }
@@ -372,6 +395,10 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
     // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
     g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);
     g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
+  } else { // the lune: the ellipse below the horizon is not part of the region
+    g.half_ellipse = 0;
+    g.psi_l = g.parallel_switch = g.radial_switch = g.radial_switch_angle = 0;
+    g.radial_switch_rest = 0;
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
 }

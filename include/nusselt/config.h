@@ -60,4 +60,5 @@ constexpr double kPi = 3.14159265358979323846264338327950288;
 constexpr double kHalfPi = kPi / 2;
 constexpr double kTwoPi = 2 * kPi;
 constexpr double kInvPi = 1 / kPi;
+constexpr double kMaxDouble = 1.7976931348623157e308; // DBL_MAX
 } // namespace nusselt

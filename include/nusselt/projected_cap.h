@@ -42,10 +42,16 @@ NUSSELT_HOST_DEVICE inline Vec3<double> normalized_scaled(Vec3<double> v) {
   return (1 / ::sqrt(dot(w, w))) * w;
 }
 
+// A squared length whose square root and reciprocal neither under- nor overflow; false for
+// inf and NaN (so a vector that passes has finite components).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE bool comfortable_length2(double l2) {
+  return l2 >= 0x1p-900 && l2 <= 0x1p900;
+}
+
 // v / |v| (inline: a vector already unit to rounding costs no square root, inverse_length).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE Vec3<double> normalized(Vec3<double> v) {
   const double l2 = dot(v, v);
-  if (l2 >= 0x1p-900 && l2 <= 0x1p900) return inverse_length(l2) * v;
+  if (comfortable_length2(l2)) return inverse_length(l2) * v;
   return normalized_scaled(v);
 }
 
@@ -63,9 +69,12 @@ NUSSELT_HOST_DEVICE inline Vec3<double> any_orthonormal(Vec3<double> n) {
 template <class T>
 class ProjectedCap {
 public:
+  // An invalid cap (Configuration::invalid): sample() returns world +z with pdf 0.
+  NUSSELT_HOST_DEVICE ProjectedCap() : geo_{} {}
+
   // Local frame: alpha = half-angle, beta = elevation of the cap centre, in radians.
   NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta) {
-    ProjectedCap c;
+    ProjectedCap c(Unset{});
     c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta));
     if (c.status_ != Status::ok) c.geo_ = CapGeometry{};
     c.check_representable();
@@ -76,38 +85,35 @@ public:
   // or on the sphere gets Configuration::inside: cosine-weighted hemisphere sampling.
   // Built from the vectors: sin(alpha) = r/d, cos(alpha) = sqrt((d - r)(d + r))/d, no angle.
   NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n) {
-    ProjectedCap c; // one object, returned on every path (no copy of the geometry)
-    const bool normal_ok = c.set_normal(n);
-    const Vec3<double> cd = vec_cast<double>(center), pd = vec_cast<double>(p);
+    ProjectedCap c(Unset{}); // one object, returned on every path (no copy of the geometry)
+    const Vec3<double> nd = vec_cast<double>(n), cd = vec_cast<double>(center);
+    const Vec3<double> pd = vec_cast<double>(p), v = cd - pd;
     const double r = double(radius);
-    if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
-      c.fail(Status::not_finite);
-    } else if (!(r > 0)) {
-      c.fail(Status::nonpositive_radius);
-    } else if (normal_ok) {
-      c.set_sphere(cd - pd, cd, pd, r);
+    // The common case in one test: |n|^2 and |c - p|^2 in the comfortable range make every
+    // component of n, c and p finite (an infinite or NaN one would make them inf or NaN),
+    // and r in (0, max] is finite and positive. Everything else takes the checked path.
+    if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(v, v)) &&
+        r > 0 && r <= kMaxDouble) {
+      c.frame_.z = detail::normalized(nd);
+      c.set_sphere(v, cd, pd, r);
+    } else {
+      c.set_sphere_checked(nd, cd, pd, r);
     }
     return c;
   }
 
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
   NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n) {
-    ProjectedCap c;
-    const bool normal_ok = c.set_normal(n);
-    const Vec3<double> dd = vec_cast<double>(dir);
+    ProjectedCap c(Unset{});
+    const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
     const double a = double(angular_radius);
-    const Vec3<double> ud = detail::normalized(dd);
-    if (!is_finite(dd) || !is_finite(a)) {
-      c.fail(Status::not_finite);
-    } else if (!(a > 0)) {
-      c.fail(Status::nonpositive_radius);
-    } else if (!(a <= kHalfPi)) {
-      c.fail(Status::alpha_out_of_range);
-    } else if (!(dot(ud, ud) > 0.25)) {
-      c.fail(Status::degenerate_direction);
-    } else if (normal_ok) {
-      const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
-      c.set_direction(ud, 1, sc.sin, sc.cos, sc.cos * sc.cos);
+    // as for the sphere: squared lengths in range mean finite, non-degenerate vectors
+    if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(dd, dd)) &&
+        a > 0 && a <= kHalfPi) {
+      c.frame_.z = detail::normalized(nd);
+      c.set_distant(detail::normalized(dd), a);
+    } else {
+      c.set_distant_checked(nd, dd, a);
     }
     return c;
   }
@@ -189,6 +195,11 @@ public:
   }
 
 private:
+  // The set-ups' start: the geometry not yet written (every set-up path writes all of it,
+  // through build_cap_geometry or fail(); see CapGeometry).
+  struct Unset {};
+  NUSSELT_HOST_DEVICE explicit ProjectedCap(Unset) {}
+
   // Records a refused set-up. The frame is kept: sample() on it returns the normal.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void fail(Status s) {
     status_ = s;
@@ -198,8 +209,7 @@ private:
   // The normal comes first, so that every refused set-up with a valid normal still returns
   // that normal from sample(). Its own failure is reported only where the other inputs pass
   // (a not-finite light outranks a degenerate normal).
-  NUSSELT_HOST_DEVICE NUSSELT_INLINE bool set_normal(Vec3<T> n) {
-    const Vec3<double> nd = vec_cast<double>(n);
+  NUSSELT_HOST_DEVICE NUSSELT_INLINE bool set_normal(Vec3<double> nd) {
     if (!is_finite(nd)) return fail(Status::not_finite), false;
     const Vec3<double> un = detail::normalized(nd);
     if (!(dot(un, un) > 0.25)) return fail(Status::degenerate_normal), false;
@@ -207,10 +217,47 @@ private:
     return true;
   }
 
+  // The set-ups' checked paths, for input the single test of the common case did not pass:
+  // every check in order, so that each refusal names its first problem.
+  NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_checked(Vec3<double> nd, Vec3<double> cd,
+                                                           Vec3<double> pd, double r) {
+    const bool normal_ok = set_normal(nd);
+    if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
+      fail(Status::not_finite);
+    } else if (!(r > 0)) {
+      fail(Status::nonpositive_radius);
+    } else if (normal_ok) {
+      set_sphere(cd - pd, cd, pd, r);
+    }
+  }
+
+  NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
+                                                            double a) {
+    const bool normal_ok = set_normal(nd);
+    const Vec3<double> ud = detail::normalized(dd);
+    if (!is_finite(dd) || !is_finite(a)) {
+      fail(Status::not_finite);
+    } else if (!(a > 0)) {
+      fail(Status::nonpositive_radius);
+    } else if (!(a <= kHalfPi)) {
+      fail(Status::alpha_out_of_range);
+    } else if (!(dot(ud, ud) > 0.25)) {
+      fail(Status::degenerate_direction);
+    } else if (normal_ok) {
+      set_distant(ud, a);
+    }
+  }
+
+  // A distant light in unit direction u, angular radius a in (0, pi/2].
+  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a) {
+    const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
+    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos);
+  }
+
   // Sphere of radius r at offset v = c - p (finite inputs, r > 0).
   NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r) {
     double d2 = dot(v, v), rs = r;
-    if (!(d2 >= 0x1p-900 && d2 <= 0x1p900)) {
+    if (!detail::comfortable_length2(d2)) {
       // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
       // (d - r)(d + r) underflows for d ~ 1e-200). Halved only if c - p overflows (halving
       // loses the bits of denormals).
@@ -305,7 +352,7 @@ private:
             w.x * geo_.cos_beta + w.z * geo_.sin_beta};
   }
 
-  CapGeometry geo_{};
+  CapGeometry geo_; // written by every constructor and set-up (no zero fill first)
   Frame frame_{};
   Status status_ = Status::ok;
 };
