@@ -30,36 +30,31 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double max_of(double a, double b) {
 
 // sin(x) for |x| <= pi/4: Taylor series through x^17. The remainder x^19/19! is below
 // 1e-19 relative there, and the correction term x^3 p is at most x/6: the result is within
-// about 0.6 ulp.
+// about 0.6 ulp. p(w), w = x^2: its first two terms by Horner's rule (they carry the
+// result's rounding), the rest q in pairs (c_k + c_{k+1} w) joined by powers of w (Estrin's
+// scheme): a chain of 6 multiply-adds instead of 9 (the sine is on the path of every radial
+// sample).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double sin_kernel(double x) {
-  const double x2 = x * x;
-  double p = 1.0 / 355687428096000.0;  // 1/17!
-  p = -1.0 / 1307674368000.0 + x2 * p; // 1/15!
-  p = 1.0 / 6227020800.0 + x2 * p;     // 1/13!
-  p = -1.0 / 39916800.0 + x2 * p;      // 1/11!
-  p = 1.0 / 362880.0 + x2 * p;         // 1/9!
-  p = -1.0 / 5040.0 + x2 * p;          // 1/7!
-  p = 1.0 / 120.0 + x2 * p;            // 1/5!
-  p = -1.0 / 6.0 + x2 * p;             // 1/3!
-  return x + x * x2 * p;
+  const double w = x * x, w2 = w * w;
+  const double a1 = -1.0 / 5040.0 + w * (1.0 / 362880.0);                   // 1/7!, 1/9!
+  const double a2 = -1.0 / 39916800.0 + w * (1.0 / 6227020800.0);           // 1/11!, 1/13!
+  const double a3 = -1.0 / 1307674368000.0 + w * (1.0 / 355687428096000.0); // 1/15!, 1/17!
+  const double q = a1 + w2 * (a2 + w2 * a3);
+  const double p = -1.0 / 6.0 + w * (1.0 / 120.0 + w * q); // 1/3!, 1/5!
+  return x + x * w * p;
 }
 
 // 1 - cos(x) for |x| <= pi/2 without cancellation: x^2 (1/2! - x^2/4! + ...) through x^22
-// (remainder x^24/24! < 1e-19 relative; the terms fall by at least x^2/12 < 0.21).
+// (remainder x^24/24! < 1e-19 relative; the terms fall by at least x^2/12 < 0.21). As in
+// sin_kernel: two Horner steps, then Estrin's scheme (7 multiply-adds in a chain, not 11).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double one_minus_cos_kernel(double x) {
-  const double x2 = x * x;
-  double p = 1.0 / 1124000727777607680000.0; // 1/22!
-  p = -1.0 / 2432902008176640000.0 + x2 * p; // 1/20!
-  p = 1.0 / 6402373705728000.0 + x2 * p;     // 1/18!
-  p = -1.0 / 20922789888000.0 + x2 * p;      // 1/16!
-  p = 1.0 / 87178291200.0 + x2 * p;          // 1/14!
-  p = -1.0 / 479001600.0 + x2 * p;           // 1/12!
-  p = 1.0 / 3628800.0 + x2 * p;              // 1/10!
-  p = -1.0 / 40320.0 + x2 * p;               // 1/8!
-  p = 1.0 / 720.0 + x2 * p;                  // 1/6!
-  p = -1.0 / 24.0 + x2 * p;                  // 1/4!
-  p = 0.5 + x2 * p;                          // 1/2!
-  return x2 * p;
+  const double w = x * x, w2 = w * w, w4 = w2 * w2;
+  const double a1 = 1.0 / 720.0 + w * (-1.0 / 40320.0);                            // 1/6!, 1/8!
+  const double a2 = 1.0 / 3628800.0 + w * (-1.0 / 479001600.0);                    // 1/10!, 1/12!
+  const double a3 = 1.0 / 87178291200.0 + w * (-1.0 / 20922789888000.0);           // 1/14!, 1/16!
+  const double a4 = 1.0 / 6402373705728000.0 + w * (-1.0 / 2432902008176640000.0); // 1/18!, 1/20!
+  const double q = (a1 + w2 * a2) + w4 * ((a3 + w2 * a4) + w4 * (1.0 / 1124000727777607680000.0));
+  return w * (0.5 + w * (-1.0 / 24.0 + w * q)); // 1/2!, 1/4!, 1/22! above
 }
 
 // sin, cos and 1 - cos of one angle.
