@@ -92,9 +92,42 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
               compared, worst_series, worst_closed);
 }
 
+// The circular segment on a chord 2q (radial_map.h's lune sector area, every radial lune
+// step): the series below q = 1/4 and the angle form above, against (phi - sin phi)/2 in 113
+// bits (phi = 2 asin q; its difference loses ~3 bits per decade of q below 1, of 113).
+TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
+  double worst_series = 0, worst_angle = 0;
+  std::vector<double> qs;
+  for (double e = 1e-9; e < 1; e *= 1.0137) qs.push_back(e);
+  for (double x : {0.25, 1.0}) {
+    double a = x, b = x;
+    for (int k = 0; k < 32; ++k, a = std::nextafter(a, 0.0), b = std::nextafter(b, 2.0))
+      for (double v : {a, b})
+        if (v <= 1) qs.push_back(v);
+  }
+  for (double qd : qs) {
+    const q phi = 2 * asinq(q(qd)), ref = (phi - sinq(phi)) / 2;
+    const double got = detail::circular_segment_area(qd);
+    const double ulps = double(fabsq(q(got) - ref) / ref) / 2.220446049250313e-16;
+    SCOPED_TRACE(testing::Message() << "q " << qd);
+    if (qd <= 0.25) {
+      EXPECT_LE(ulps, 2.5); // measured 2.01 (the arcsine form it replaces: 3.63)
+      worst_series = std::max(worst_series, ulps);
+    } else {
+      EXPECT_LE(ulps, 8.0); // measured 4.51
+      worst_angle = std::max(worst_angle, ulps);
+    }
+  }
+  std::printf("circular segment: %zu chords, worst %.2f ulps (q <= 1/4), %.2f ulps (q > 1/4)\n",
+              qs.size(), worst_series, worst_angle);
+}
+
 } // namespace
 #else
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 #endif

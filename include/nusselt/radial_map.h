@@ -169,7 +169,8 @@ NUSSELT_HOST_DEVICE inline double lune_ray_coordinate(const CapGeometry& g, doub
 // ArC - ArE cancels for thin lunes): the lune below the height y_e of the ellipse point
 // Q_e (every such point lies right of the ray), plus the piece between the ray, the
 // horizontal through Q_e and the circle = the triangle Q_e Q_c C_e (legs w_e and dy) plus
-// the circular segment on the chord Q_c C_e: (phi - sin phi)/2, phi = 2 asin(chord/2).
+// the circular segment on the chord Q_c C_e: (phi - sin phi)/2, phi = 2 asin(chord/2)
+// (circular_segment_area).
 // At theta = phi_l it is exactly L, the area the parallel map uses.
 NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const LuneRay& l) {
   const double ye = l.re * l.sin_t;
@@ -178,8 +179,7 @@ NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const L
   const double cx = dr * l.cos_t - we, cy = dr * l.sin_t; // chord C_e -> Q_c
   const double chord = ::sqrt(cx * cx + cy * cy);
   const double q = detail::min_of(1.0, chord / 2); // sin(phi / 2)
-  const double sin_phi = 2 * q * ::sqrt((1 - q) * (1 + q));
-  return lune_sweep_area(g, ye) + we * cy / 2 + x_minus_sin(2 * arcsin(q), sin_phi) / 2;
+  return lune_sweep_area(g, ye) + we * cy / 2 + circular_segment_area(q);
 }
 
 // Guess for the radial lune's ray: the ray through the middle of the parallel map's chord at

@@ -65,6 +65,38 @@ NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
   return circle_gap_area_parts(y).area;
 }
 
+// b_k / (2k + 3), with 1 / sqrt(1 - x) = sum b_k x^k: b_0 = 1, b_k = b_{k-1} (2k - 1) / (2k).
+NUSSELT_HOST_DEVICE constexpr double segment_series_coefficient(int k) {
+  double b = 1;
+  for (int j = 1; j <= k; ++j) b = b * (2 * j - 1) / (2 * j);
+  return b / (2 * k + 3);
+}
+
+// sum b_k q^(2k+3) / (2k+3) from k = K, given p = q^(2K+3): unrolled with literal
+// coefficients, stopping when a term adds less than 1e-17 of the sum (at q = 1/4 after 14
+// terms; every term is below 1/16 of the one before it).
+template <int K>
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double segment_series(double p, double q2, double sum) {
+  const double term = segment_series_coefficient(K) * p;
+  sum += term;
+  if constexpr (K == 20) {
+    return sum;
+  } else {
+    if (term <= 1e-17 * sum) return sum;
+    return segment_series<K + 1>(p * q2, q2, sum);
+  }
+}
+
+// Area of the unit circle's segment on a chord of length 2q, (phi - sin phi) / 2 with
+// phi = 2 asin(q). Its derivative in q is 2 q^2 / sqrt(1 - q^2), so below q = 1/4 it is the
+// positive series 2 sum b_k q^(2k+3) / (2k+3) (no arcsine, no square root, no cancellation);
+// above, from the angle.
+NUSSELT_HOST_DEVICE inline double circular_segment_area(double q) {
+  if (q <= 0.25) return 2 * segment_series<0>(q * q * q, q * q, 0.0);
+  const double sin_phi = 2 * q * ::sqrt((1 - q) * (1 + q));
+  return x_minus_sin(2 * arcsin(q), sin_phi) / 2;
+}
+
 // C_k / (2k + 1), with 1 - sqrt(1 - x) = sum C_k x^k: C_1 = 1/2, C_{k+1} = C_k (2k - 1) / (2k + 2).
 // Evaluated at compile time (a literal in the unrolled series below).
 NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
