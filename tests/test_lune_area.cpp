@@ -51,12 +51,14 @@ Lune lune_area_q(double alpha, double beta, double y) {
 
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   const double sun = 0.00465;
-  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.9, 1.3, 1.55};
+  // below pi/4 (a^2 <= 1/2) the polynomial form, above it the series
+  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.7, 0.785, 0.9, 1.3, 1.55};
   // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
   const std::vector<double> ratios = {-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.3, 0.8, 0.99};
   // heights as fractions of yl: v = y / ay on both sides of the switch at 1/2
   const std::vector<double> fractions = {1e-6, 0.01, 0.1, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 1.0};
-  double worst_series = 0, worst_closed = 0; // v <= 1/2, v > 1/2
+  double worst_poly = 0, worst_series = 0,
+         worst_closed = 0; // v <= 1/2 (a^2 <= 1/2 or not), v > 1/2
   int compared = 0;
   for (double a : alphas)
     for (double r : ratios) {
@@ -76,8 +78,9 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
         if (y / g.ay <= 0.5) {
-          EXPECT_LE(ulps, 8.0); // positive series: measured <= 3.3
-          worst_series = std::max(worst_series, ulps);
+          EXPECT_LE(ulps, 8.0); // positive series, polynomial: measured <= 3.6
+          double& worst = g.ay * g.ay <= 0.5 ? worst_poly : worst_series;
+          worst = std::max(worst, ulps);
         } else {
           // a^3 G(v) - G(y) in closed form cancels by up to ~7 bits for a^2 < 3/4 (D is ~1 %
           // of either term at v ~ 0.55, a ~ 0.8): measured <= 110 ulps (docs/numerics.md)
@@ -88,8 +91,9 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
       }
     }
   EXPECT_GT(compared, 400);
-  std::printf("lune sweep area: %d heights, worst %.2f ulps (v <= 1/2), %.2f ulps (v > 1/2)\n",
-              compared, worst_series, worst_closed);
+  std::printf("lune sweep area: %d heights, worst %.2f ulps (v <= 1/2: polynomial, a^2 <= 1/2), "
+              "%.2f ulps (v <= 1/2: series), %.2f ulps (v > 1/2)\n",
+              compared, worst_poly, worst_series, worst_closed);
 }
 
 // The circular segment on a chord 2q (radial_map.h's lune sector area, every radial lune

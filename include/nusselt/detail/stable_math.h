@@ -139,6 +139,23 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline GapSeries gap_series_sums(double v, 
   return gap_series<2>(v2 * v2 * v, 1, v2, a2, {0, 0});
 }
 
+// h(w) = (G(v) - v^3/6) / v^5 at w = v^2 in [0, 1/4] (the series g above divided by v^5):
+// the degree-12 polynomial of its Taylor series economised on that interval by Chebyshev
+// truncation (tools/gap_polynomial.py, in exact rationals: truncation error below 2^-55.8 of
+// h). The first two terms by Horner's rule, which carry the rounding of the result
+// (h >= h(0) = 1/40, every term is below w times the one before), the rest by Estrin's
+// scheme: a chain of 7 multiply-adds.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial(double w) {
+  const double w2 = w * w, w4 = w2 * w2;
+  const double e1 = 0x1.1c71c71c8ee88p-8 + w * 0x1.45d174494fa39p-9;    // p2, p3
+  const double e2 = 0x1.9d89df9378cfdp-10 + w * 0x1.1998df9e30efap-10;  // p4, p5
+  const double e3 = 0x1.93dc92d8dd78fp-11 + w * 0x1.2bf360df7b017p-11;  // p6, p7
+  const double e4 = 0x1.e00bb2753710dp-12 + w * 0x1.146064e3c4221p-12;  // p8, p9
+  const double e5 = 0x1.2bb49856787a5p-11 + w * -0x1.96403b2f612cep-12; // p10, p11
+  const double q = (e1 + w2 * e2) + w4 * ((e3 + w2 * e4) + w4 * (e5 + w2 * 0x1.c5113255843acp-11));
+  return 0x1.999999999999ap-6 + w * (0x1.2492492492385p-7 + w * q); // p0, p1
+}
+
 // D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, given one_minus_a2 = 1 - a^2. The
 // difference of two nearly equal areas when y << a or a -> 1; its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
