@@ -54,9 +54,11 @@ struct LightSetup {
   ProjectedCap<double> cap;
   // Builds the cap in place from make() (a prvalue ProjectedCap): initialising from a prvalue
   // elides the copy, where `cap = make()` copied all 360 bytes of it for every set-up. The
-  // cap is trivially destructible, so the old one needs no destructor call.
+  // cap is trivially destructible, so the old one needs no destructor call. Out of line: the
+  // core's set-up inlined into a light's prepare() had cost the cone strategy's own path
+  // there ~28 instructions per set-up (spills around code it never runs).
   template <class Make>
-  void build_cap(const Make& make) {
+  [[gnu::noinline]] void build_cap(const Make& make) {
     static_assert(std::is_trivially_destructible<ProjectedCap<double>>::value);
     ::new (&cap) ProjectedCap<double>(make());
   }
