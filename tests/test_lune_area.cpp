@@ -67,9 +67,13 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
       ASSERT_TRUE(g.config == Configuration::lune || g.config == Configuration::ellipse_lune);
       std::vector<double> ys;
       for (double f : fractions) ys.push_back(f * g.yl);
-      ys.push_back(0.5 * g.ay);                        // the switch itself
-      ys.push_back(std::nextafter(0.5 * g.ay, 0.0));   // just below it
-      if (0.6 * g.ay < g.yl) ys.push_back(0.6 * g.ay); // above it, where it exists
+      // the switches: v = 1/2 (series and closed form) and v = 1/sqrt(2) (polynomial)
+      for (double sw : {0.5, 0.70710678118654752}) {
+        ys.push_back(sw * g.ay);
+        ys.push_back(std::nextafter(sw * g.ay, 0.0));
+        ys.push_back(std::nextafter(sw * g.ay, 1.0));
+      }
+      if (0.6 * g.ay < g.yl) ys.push_back(0.6 * g.ay); // above 1/2, where it exists
       for (double y : ys) {
         if (!(y > 0) || y > g.yl) continue;
         const Lune ref = lune_area_q(a, b, y);
@@ -77,10 +81,13 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double got = detail::lune_sweep_area(g, y);
         const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
-        if (y / g.ay <= 0.5) {
-          EXPECT_LE(ulps, 8.0); // positive series, polynomial: measured <= 3.6
-          double& worst = g.ay * g.ay <= 0.5 ? worst_poly : worst_series;
-          worst = std::max(worst, ulps);
+        const double v = std::min(1.0, y / g.ay);
+        if (g.ay * g.ay <= 0.5 && v * v <= 0.5) {
+          EXPECT_LE(ulps, 8.0); // polynomial: measured <= 3.6
+          worst_poly = std::max(worst_poly, ulps);
+        } else if (v <= 0.5) {
+          EXPECT_LE(ulps, 8.0); // positive series: measured <= 2.1
+          worst_series = std::max(worst_series, ulps);
         } else {
           // a^3 G(v) - G(y) in closed form cancels by up to ~7 bits for a^2 < 3/4 (D is ~1 %
           // of either term at v ~ 0.55, a ~ 0.8): measured <= 110 ulps (docs/numerics.md)
@@ -91,8 +98,8 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
       }
     }
   EXPECT_GT(compared, 400);
-  std::printf("lune sweep area: %d heights, worst %.2f ulps (v <= 1/2: polynomial, a^2 <= 1/2), "
-              "%.2f ulps (v <= 1/2: series), %.2f ulps (v > 1/2)\n",
+  std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial: a^2 <= 1/2, v^2 <= 1/2), "
+              "%.2f ulps (series: v <= 1/2), %.2f ulps (closed form)\n",
               compared, worst_poly, worst_series, worst_closed);
 }
 

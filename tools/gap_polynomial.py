@@ -3,20 +3,20 @@
 
 h(w) = sum_{k>=2} c_k w^(k-2), c_k = C_k / (2k + 1), 1 - sqrt(1 - x) = sum_k C_k x^k, so that
 G(v) - v^3/6 = v^5 h(v^2) (G: the area between x = 1 and the unit circle). The Taylor series
-(90 terms: the remainder is below 4^-90 on the interval) is economised on w in [0, 1/4] by
-Chebyshev truncation: expanded in the Chebyshev polynomials of the interval, the terms past
-the degree dropped, and converted back to powers of w, all in rationals. The sum of the
-dropped coefficients' magnitudes bounds the truncation error; relative to h >= h(0) = 1/40 it
+(400 terms: the remainder is below 2^-400 on the intervals) is economised on an interval of w
+by Chebyshev truncation: expanded in the Chebyshev polynomials of the interval, the terms
+past the degree dropped, and converted back to powers of w - w0, all in rationals. The sum of
+the dropped coefficients' magnitudes bounds the truncation error; relative to h >= h(w0) it
 is printed with the coefficients rounded to double.
 
-    /usr/bin/python3 tools/gap_polynomial.py [degree]      (default 12)
+    /usr/bin/python3 tools/gap_polynomial.py                 # [0, 1/4], degree 12
+    /usr/bin/python3 tools/gap_polynomial.py 16 1/4 1/2      # [1/4, 1/2], degree 16
 """
 import math
 import sys
 from fractions import Fraction as F
 
-TERMS = 90
-W = F(1, 4)
+TERMS = 400
 
 
 def taylor():
@@ -37,12 +37,21 @@ def chebyshev_monomials(n):
     return t[: n + 1]
 
 
-def to_chebyshev(p):
-    """Chebyshev coefficients in t of p(w), w = W (1 + t) / 2."""
+def shifted(p, w0):
+    """Coefficients in u = w - w0 of p(w)."""
+    q = [F(0)] * len(p)
+    for j, c in enumerate(p):
+        for i in range(j + 1):
+            q[i] += c * math.comb(j, i) * w0 ** (j - i)
+    return q
+
+
+def to_chebyshev(p, width):
+    """Chebyshev coefficients in t of p(u), u = width (1 + t) / 2."""
     n = len(p) - 1
     q = [F(0)] * (n + 1)
     for j, c in enumerate(p):
-        s = c * (W / 2) ** j
+        s = c * (width / 2) ** j
         for i in range(j + 1):
             q[i] += s * math.comb(j, i)
     a = [F(0)] * (n + 1)
@@ -53,26 +62,29 @@ def to_chebyshev(p):
     return a
 
 
-def to_powers_of_w(a):
+def to_powers(a, width):
     t = chebyshev_monomials(len(a) - 1)
     q = [F(0)] * len(a)
     for m, c in enumerate(a):
         for i, x in enumerate(t[m]):
             q[i] += c * x
     p = [F(0)] * len(a)
-    for i, c in enumerate(q):  # t = 2 w / W - 1
+    for i, c in enumerate(q):  # t = 2 u / width - 1
         for j in range(i + 1):
-            p[j] += c * math.comb(i, j) * (2 / W) ** j * (-1) ** (i - j)
+            p[j] += c * math.comb(i, j) * (2 / width) ** j * (-1) ** (i - j)
     return p
 
 
 def main():
     degree = int(sys.argv[1]) if len(sys.argv) > 1 else 12
-    h = taylor()
-    a = to_chebyshev(h)
-    bound = sum(abs(x) for x in a[degree + 1 :]) / h[0]
-    print(f"degree {degree}: truncation <= {float(bound):.3g} of h (2^{math.log2(float(bound)):.1f})")
-    for j, c in enumerate(to_powers_of_w(a[: degree + 1])):
+    w0 = F(sys.argv[2]) if len(sys.argv) > 2 else F(0)
+    w1 = F(sys.argv[3]) if len(sys.argv) > 3 else F(1, 4)
+    h = shifted(taylor(), w0)
+    a = to_chebyshev(h, w1 - w0)
+    bound = sum(abs(x) for x in a[degree + 1 :]) / h[0]  # h[0] = h(w0), h increasing
+    print(f"[{w0}, {w1}], powers of w - {w0}, degree {degree}: truncation <= {float(bound):.3g} "
+          f"of h (2^{math.log2(float(bound)):.1f})")
+    for j, c in enumerate(to_powers(a[: degree + 1], w1 - w0)):
         print(f"  p{j} = {float(c).hex()}  // {float(c):.17g}")
 
 

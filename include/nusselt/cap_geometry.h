@@ -201,15 +201,17 @@ NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double
 // the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), where
 // D = ay^3 G(y/ay) - G(y) comes from its positive series (stable_math.h). Below v = y/ay = 1/2
 // G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) comes from the same loop as D's series (no arctan);
-// for caps up to alpha = pi/4 (a^2 <= 1/2) both from two values of one polynomial instead.
+// for caps up to alpha = pi/4 (a^2 <= 1/2) both from values of one polynomial instead, up to
+// v = 1/sqrt(2).
 NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
-  const double a2 = g.ay * g.ay;
-  if (v <= 0.5 && a2 <= 0.5) {
+  const double a2 = g.ay * g.ay, w = v * v;
+  if (w <= 0.5 && a2 <= 0.5) {
     // G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D summed in closed form:
     // S_k = (1 - a^(2k-2)) / (1 - a^2) gives D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)). h grows
     // with w, so the difference keeps at least 1 - a^2 >= 1/2 of h(v^2): at most one bit.
-    const double w = v * v, v5 = w * w * v, hv = gap_polynomial(w);
+    // (a^2 v^2 <= 1/4 always.)
+    const double v5 = w * w * v, hv = w <= 0.25 ? gap_polynomial(w) : gap_polynomial_upper(w);
     const double a3 = a2 * g.ay;
     return g.kappa * y + a3 * v5 * (hv - a2 * gap_polynomial(a2 * w)) -
            g.ay2_minus_ax * g.ay * (v * w / 6 + v5 * hv);

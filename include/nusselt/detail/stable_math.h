@@ -156,6 +156,21 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial(double w) {
   return 0x1.999999999999ap-6 + w * (0x1.2492492492385p-7 + w * q); // p0, p1
 }
 
+// h(w) for w in [1/4, 1/2] (v up to 1/sqrt(2)), in powers of u = w - 1/4: degree 14
+// (tools/gap_polynomial.py 14 1/4 1/2; truncation below 2^-57.2 of h), evaluated as above.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_upper(double w) {
+  const double u = w - 0.25, u2 = u * u, u4 = u2 * u2;                // u exact (Sterbenz)
+  const double e1 = 0x1.cc63a8b5c34ebp-8 + u * 0x1.4d72c111d6d7bp-8;  // p2, p3
+  const double e2 = 0x1.0f61d9996d955p-8 + u * 0x1.de5cc76fa07bdp-9;  // p4, p5
+  const double e3 = 0x1.bebe1591fcd92p-9 + u * 0x1.b2ce462e0eb7ep-9;  // p6, p7
+  const double e4 = 0x1.c2cda00d08de6p-9 + u * 0x1.70d34aebad46ap-9;  // p8, p9
+  const double e5 = 0x1.ee3a44be5c9f5p-8 + u * -0x1.775355e252a0ap-7; // p10, p11
+  const double e6 = 0x1.7ad032a6b38bap-5 + u * -0x1.0b3439c6e0ddcp-4; // p12, p13
+  const double q =
+      (e1 + u2 * e2) + u4 * ((e3 + u2 * e4) + u4 * ((e5 + u2 * e6) + u4 * 0x1.0718624a7ba2ap-4));
+  return 0x1.c35fca221dfd9p-6 + u * (0x1.7f10092f52ee1p-7 + u * q); // p0, p1
+}
+
 // D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, given one_minus_a2 = 1 - a^2. The
 // difference of two nearly equal areas when y << a or a -> 1; its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
