@@ -203,7 +203,13 @@ NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double
 // G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) comes from the same loop as D's series (no arctan);
 // for caps up to alpha = pi/4 (a^2 <= 1/2) both from values of one polynomial instead, up to
 // v = 1/sqrt(2).
-NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
+// A(y) with v = min(1, y / ay) and G(v), which every branch computes on the way: the ellipse's
+// sweep area at the same height follows from it (ellipse_sweep_area below).
+struct LuneSweep {
+  double area, v, gap_area; // A(y), v, G(v)
+};
+
+NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
   const double a2 = g.ay * g.ay, w = v * v;
   if (w <= 0.5 && a2 <= 0.5) {
@@ -212,20 +218,30 @@ NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y
     // with w, so the difference keeps at least 1 - a^2 >= 1/2 of h(v^2): at most one bit.
     // (a^2 v^2 <= 1/4 always.)
     const double v5 = w * w * v, hv = w <= 0.25 ? gap_polynomial(w) : gap_polynomial_upper(w);
-    const double a3 = a2 * g.ay;
-    return g.kappa * y + a3 * v5 * (hv - a2 * gap_polynomial(a2 * w)) -
-           g.ay2_minus_ax * g.ay * (v * w / 6 + v5 * hv);
+    const double a3 = a2 * g.ay, gv = v * w / 6 + v5 * hv;
+    return {g.kappa * y + a3 * v5 * (hv - a2 * gap_polynomial(a2 * w)) - g.ay2_minus_ax * g.ay * gv,
+            v, gv};
   }
   if (v <= 0.5 && g.cos2_alpha > 0) {
     const GapSeries sum = gap_series_sums(v, g.ay * g.ay);
-    const double a3 = g.ay * g.ay * g.ay;
-    return g.kappa * y + g.cos2_alpha * a3 * sum.d -
-           g.ay2_minus_ax * g.ay * (v * v * v / 6 + sum.g);
+    const double a3 = g.ay * g.ay * g.ay, gv = v * v * v / 6 + sum.g;
+    return {g.kappa * y + g.cos2_alpha * a3 * sum.d - g.ay2_minus_ax * g.ay * gv, v, gv};
   }
   // above the switch (or a = 1): G(v) once, for D and for the last term
   const CircleGapArea gv = circle_gap_area_parts(v);
-  return g.kappa * y + scaled_circle_gap_area_difference_above_half(y, g.ay, g.cos2_alpha, v, gv) -
-         g.ay2_minus_ax * g.ay * gv.area;
+  return {g.kappa * y + scaled_circle_gap_area_difference_above_half(y, g.ay, g.cos2_alpha, v, gv) -
+              g.ay2_minus_ax * g.ay * gv.area,
+          v, gv.area};
+}
+
+NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y) {
+  return lune_sweep(g, y).area;
+}
+
+// ApE(y) at the height of a lune_sweep: (asin v + v sqrt(1 - v^2)) / 2 = v - G(v), with no
+// arctan of its own (G <= 0.22 v: the difference keeps 78 % of v).
+NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, const LuneSweep& s) {
+  return g.ax * g.ay * (s.v - s.gap_area);
 }
 
 // First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L):
@@ -399,11 +415,13 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
     g.phi_l = arctan2(g.yl, g.dxl);
     g.phi_l_top = kHalfPi - g.phi_l;
   }
-  g.half_lune = lune_sweep_area(g, g.yl);
+  const LuneSweep at_yl = lune_sweep(g, g.yl);
+  g.half_lune = at_yl.area;
   if (g.config == Configuration::ellipse_lune) {
     g.psi_l = arctan2(g.yl, g.xl);
     g.half_ellipse = kPi * g.ax * g.ay / 2;
-    g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, g.yl);
+    // as parallel_map.h's lower_band_area at yl, bit for bit
+    g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, at_yl);
     g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
     // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
     g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);

@@ -78,7 +78,8 @@ NUSSELT_HOST_DEVICE inline double lower_band_width(const CapGeometry& g, double 
 // ApC(y) + ApE(y), written as lune + whole ellipse chord so that at y = yl it equals the
 // switch area 2 ApE(yl) + L bit for bit (the map is continuous across the switch).
 NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y) {
-  return lune_sweep_area(g, y) + 2 * ellipse_sweep_area(g, y);
+  const LuneSweep s = lune_sweep(g, y); // the ellipse's part from the same G(v)
+  return s.area + 2 * ellipse_sweep_area(g, s);
 }
 
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
