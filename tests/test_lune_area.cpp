@@ -1,7 +1,7 @@
 // The lune's sweep area A(y) = ApC(y) - ApE(y) (cap_geometry.h, lune_sweep_area; docs/math.md
 // §8) against 113-bit arithmetic. A(y) is the difference of two nearly equal areas for thin
-// lunes; the core sums positive series instead (D and G below v = y/ay = 1/2, one loop), and
-// each Newton step of both maps' lune inversions evaluates it.
+// lunes; the core sums positive series or polynomials instead wherever it can (cap_geometry.h,
+// lune_sweep), and each Newton step of both maps' lune inversions evaluates it.
 #include <gtest/gtest.h>
 
 #if defined(NUSSELT_TEST_QUADMATH)
@@ -51,8 +51,8 @@ Lune lune_area_q(double alpha, double beta, double y) {
 
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   const double sun = 0.00465;
-  // below pi/4 (a^2 <= 1/2) the polynomial form, above it the series
-  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.7, 0.785, 0.9, 1.3, 1.55};
+  // below pi/3 (a^2 <= 3/4) the polynomial form, above pi/4 the series below v = 1/2
+  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.7, 0.785, 0.9, 1.0, 1.047, 1.3, 1.55};
   // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
   const std::vector<double> ratios = {-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.3, 0.8, 0.99};
   // heights as fractions of yl: v = y / ay on both sides of the switch at 1/2
@@ -81,25 +81,26 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double got = detail::lune_sweep_area(g, y);
         const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
-        const double v = std::min(1.0, y / g.ay);
-        if (g.ay * g.ay <= 0.5 && v * v <= 0.5) {
-          EXPECT_LE(ulps, 8.0); // polynomial: measured <= 3.6
-          worst_poly = std::max(worst_poly, ulps);
-        } else if (v <= 0.5) {
+        const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay;
+        if (v <= 0.5 && a2 > 0.5) {
           EXPECT_LE(ulps, 8.0); // positive series: measured <= 2.1
           worst_series = std::max(worst_series, ulps);
+        } else if (v * v <= 0.5 && a2 <= 0.75) {
+          EXPECT_LE(ulps, 8.0); // polynomial: measured <= 3.6
+          worst_poly = std::max(worst_poly, ulps);
         } else {
-          // a^3 G(v) - G(y) in closed form cancels by up to ~7 bits for a^2 < 3/4 (D is ~1 %
-          // of either term at v ~ 0.55, a ~ 0.8): measured <= 110 ulps (docs/numerics.md)
-          EXPECT_LE(ulps, 160.0);
+          // a^3 G(v) - G(y) in closed form, now only above v = 1/sqrt(2) (a^2 <= 3/4), cancels
+          // by 40 / (18 v^2 (1 - a^2)) <= 18x at most (the v^3 terms): measured <= 18.5 ulps
+          // (docs/numerics.md; 110 ulps when it also served 1/2 < v <= 1/sqrt(2))
+          EXPECT_LE(ulps, 32.0);
           worst_closed = std::max(worst_closed, ulps);
         }
         ++compared;
       }
     }
   EXPECT_GT(compared, 400);
-  std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial: a^2 <= 1/2, v^2 <= 1/2), "
-              "%.2f ulps (series: v <= 1/2), %.2f ulps (closed form)\n",
+  std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial), %.2f ulps (series), "
+              "%.2f ulps (closed form, regrouping)\n",
               compared, worst_poly, worst_series, worst_closed);
 }
 

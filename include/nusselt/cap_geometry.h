@@ -197,39 +197,44 @@ NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double
   return g.eps * y - circle_gap_area(y);
 }
 
-// ApC(y) - ApE(y): area between the ellipse's right arc and the circle, heights 0..y. As
-// the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), where
-// D = ay^3 G(y/ay) - G(y) comes from its positive series (stable_math.h). Below v = y/ay = 1/2
-// G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) comes from the same loop as D's series (no arctan);
-// for caps up to alpha = pi/4 (a^2 <= 1/2) both from values of one polynomial instead, up to
-// v = 1/sqrt(2).
 // A(y) with v = min(1, y / ay) and G(v), which every branch computes on the way: the ellipse's
 // sweep area at the same height follows from it (ellipse_sweep_area below).
 struct LuneSweep {
   double area, v, gap_area; // A(y), v, G(v)
 };
 
+// ApC(y) - ApE(y): area between the ellipse's right arc and the circle, heights 0..y. As
+// the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), with
+// D = ay^3 G(y/ay) - G(y) (stable_math.h). The v^3 terms of the two G cancel exactly, so D is
+// taken where possible from forms that never contain them (a = ay, v = y/ay, w = v^2):
+// - v <= 1/2, a^2 > 1/2: D's positive series, G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) from the
+//   same loop (no arctan);
+// - v^2 <= 1/2, a^2 <= 3/4: G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D
+//   summed in closed form: S_k = (1 - a^(2k-2)) / (1 - a^2) gives
+//   D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)); h grows with w, so the difference keeps at least
+//   1 - a^2 of h(v^2): one bit for a^2 <= 1/2, two up to 3/4;
+// - above, a^2 <= 3/4: the closed form a^3 G(v) - G(y), which loses up to ~7 bits
+//   (tests/test_lune_area.cpp; G(y) from the polynomial where y^2 <= 1/2);
+// - above, a^2 > 3/4: the regrouping of scaled_circle_gap_area_difference_near_one.
 NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
-  const double a2 = g.ay * g.ay, w = v * v;
-  if (w <= 0.5 && a2 <= 0.5) {
-    // G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D summed in closed form:
-    // S_k = (1 - a^(2k-2)) / (1 - a^2) gives D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)). h grows
-    // with w, so the difference keeps at least 1 - a^2 >= 1/2 of h(v^2): at most one bit.
-    // (a^2 v^2 <= 1/4 always.)
-    const double v5 = w * w * v, hv = w <= 0.25 ? gap_polynomial(w) : gap_polynomial_upper(w);
-    const double a3 = a2 * g.ay, gv = v * w / 6 + v5 * hv;
-    return {g.kappa * y + a3 * v5 * (hv - a2 * gap_polynomial(a2 * w)) - g.ay2_minus_ax * g.ay * gv,
-            v, gv};
-  }
-  if (v <= 0.5 && g.cos2_alpha > 0) {
-    const GapSeries sum = gap_series_sums(v, g.ay * g.ay);
-    const double a3 = g.ay * g.ay * g.ay, gv = v * v * v / 6 + sum.g;
+  const double a2 = g.ay * g.ay, w = v * v, a3 = a2 * g.ay;
+  if (v <= 0.5 && a2 > 0.5 && g.cos2_alpha > 0) {
+    const GapSeries sum = gap_series_sums(v, a2);
+    const double gv = v * w / 6 + sum.g;
     return {g.kappa * y + g.cos2_alpha * a3 * sum.d - g.ay2_minus_ax * g.ay * gv, v, gv};
   }
-  // above the switch (or a = 1): G(v) once, for D and for the last term
-  const CircleGapArea gv = circle_gap_area_parts(v);
-  return {g.kappa * y + scaled_circle_gap_area_difference_above_half(y, g.ay, g.cos2_alpha, v, gv) -
+  if (w <= 0.5 && a2 <= 0.75) { // a^2 w <= 1/2 too
+    const double v5 = w * w * v, hv = gap_polynomial_to_half(w), gv = v * w / 6 + v5 * hv;
+    const double d = a3 * v5 * (hv - a2 * gap_polynomial_to_half(a2 * w));
+    return {g.kappa * y + d - g.ay2_minus_ax * g.ay * gv, v, gv};
+  }
+  if (g.cos2_alpha > 0.25) {
+    const double gv = circle_gap_area(v);
+    return {g.kappa * y + (a3 * gv - circle_gap_area(y)) - g.ay2_minus_ax * g.ay * gv, v, gv};
+  }
+  const CircleGapArea gv = circle_gap_area_parts(v); // one arctan for D and for the last term
+  return {g.kappa * y + scaled_circle_gap_area_difference_near_one(g.ay, g.cos2_alpha, v, gv) -
               g.ay2_minus_ax * g.ay * gv.area,
           v, gv.area};
 }

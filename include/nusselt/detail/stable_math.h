@@ -61,10 +61,6 @@ NUSSELT_HOST_DEVICE inline CircleGapArea circle_gap_area_parts(double y) {
   return {c, phi, x_minus_sin(2 * phi, 2 * y * c) / 4 - x_minus_sin(phi, y)};
 }
 
-NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
-  return circle_gap_area_parts(y).area;
-}
-
 // b_k / (2k + 3), with 1 / sqrt(1 - x) = sum b_k x^k: b_0 = 1, b_k = b_{k-1} (2k - 1) / (2k).
 NUSSELT_HOST_DEVICE constexpr double segment_series_coefficient(int k) {
   double b = 1;
@@ -171,22 +167,34 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_upper(double w) {
   return 0x1.c35fca221dfd9p-6 + u * (0x1.7f10092f52ee1p-7 + u * q); // p0, p1
 }
 
-// D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, given one_minus_a2 = 1 - a^2. The
-// difference of two nearly equal areas when y << a or a -> 1; its Taylor series
+// h(w) for w in [0, 1/2], from the polynomial of its half.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_to_half(double w) {
+  return w <= 0.25 ? gap_polynomial(w) : gap_polynomial_upper(w);
+}
+
+// G(y) alone: y^3/6 + y^5 h(y^2) up to y^2 = 1/2 (positive terms, no arctan), above it the
+// closed form of circle_gap_area_parts.
+NUSSELT_HOST_DEVICE inline double circle_gap_area(double y) {
+  const double w = y * y;
+  if (w <= 0.5) return y * w / 6 + w * w * y * gap_polynomial_to_half(w);
+  return circle_gap_area_parts(y).area;
+}
+
+// D(y, a) = a^3 G(y/a) - G(y), 0 <= y <= a <= 1, is the difference of two nearly equal areas
+// when y << a or a -> 1. Its Taylor series
 //   D = (1 - a^2) a^3 sum_{k>=2} C_k v^(2k+1) S_k / (2k+1),  v = y/a,
-// with 1 - sqrt(1 - x) = sum C_k x^k and S_k = 1 + a^2 + ... + a^(2k-4), has only
-// positive terms: gap_series_sums, below v = 1/2 (< 30 terms; lune_sweep_area). Above it,
-// here: the closed form, which loses up to ~7 bits for a^2 < 3/4 (tests/test_lune_area.cpp),
-// and for a -> 1 a regrouping in which every term carries the factor 1 - a^2. gv = G(v) with
-// its cosine and angle (circle_gap_area_parts(v)), which the lune's sweep area needs as well:
-// one arctan for both.
+// with 1 - sqrt(1 - x) = sum C_k x^k and S_k = 1 + a^2 + ... + a^(2k-4), has only positive
+// terms (gap_series_sums); lune_sweep (cap_geometry.h) takes it, or the polynomial form of the
+// same sum, where it can, and the closed form a^3 G(v) - G(y) elsewhere. Here, for a -> 1
+// (1 - a^2 <= 1/4) above v = 1/2: a regrouping in which every term carries the factor
+// 1 - a^2, given gv = G(v) with its cosine and angle (circle_gap_area_parts(v)), which the
+// lune's sweep area needs as well: one arctan for both.
 NUSSELT_HOST_DEVICE inline double
-scaled_circle_gap_area_difference_above_half(double y, double a, double one_minus_a2, double v,
-                                             const CircleGapArea& gv) {
+scaled_circle_gap_area_difference_near_one(double a, double one_minus_a2, double v,
+                                           const CircleGapArea& gv) {
   if (!(one_minus_a2 > 0)) return 0; // a = 1: the two areas coincide
-  if (one_minus_a2 > 0.25) return a * a * a * gv.area - circle_gap_area(y);
-  // a -> 1: with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 -
-  // a^2): a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 =
+  // with G(u) = sin p - sin(2p)/4 - p/2 (u = sin p), every difference below is O(1 - a^2):
+  // a^2 c_v - c_y = -(1-a^2)(1 + a^2 - a^2 v^2)/(a^2 c_v + c_y), 1 - a^3 =
   // (1-a^2)(1+a+a^2)/(1+a), asin(v) - asin(a v) = asin(v (1 - a^2) / (c_y + a c_v)).
   const double e = one_minus_a2, a2 = a * a;
   // c_y = sqrt(1 - a^2 v^2) = sqrt(c_v^2 + v^2 (1 - a^2)): consistent with c_v even when a
