@@ -273,6 +273,19 @@ NUSSELT_HOST_DEVICE inline double circle_radius(const CapGeometry& g, double cos
   return cos_t >= 0 ? g.one_minus_xe2 / (root + g.xe * cos_t) : root - g.xe * cos_t;
 }
 
+// The distances forwards and backwards along one line through the ellipse centre: their
+// product is 1 - xe^2 (the power of the centre), so one square root and one division give
+// both, the division on the side where the sum root + xe |cos| does not cancel.
+struct CircleRadii {
+  double forwards, backwards;
+};
+
+NUSSELT_HOST_DEVICE inline CircleRadii circle_radii(const CapGeometry& g, double cos_t) {
+  const double root = ::sqrt(g.one_minus_xe2 + g.xe * g.xe * cos_t * cos_t);
+  const double far = root + g.xe * ::fabs(cos_t), near = g.one_minus_xe2 / far;
+  return cos_t >= 0 ? CircleRadii{near, far} : CircleRadii{far, near};
+}
+
 // Distance from the ellipse centre to the ellipse along angle theta:
 // r_e = ax / sqrt(cos^2 + sin^2(beta) sin^2).
 // Scaled by the larger of |cos| and |sin(beta) sin| where both are tiny (a ray near the

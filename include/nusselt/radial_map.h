@@ -54,7 +54,8 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
   const double dx = rs * ex, y = rs * ey;
   if (!(re > 0)) return {dx, y, g.one_minus_xe2};
   const double ct = ex / re;
-  const double rc = circle_radius(g, ct), rb = circle_radius(g, -ct);
+  const CircleRadii radii = circle_radii(g, ct);
+  const double rc = radii.forwards, rb = radii.backwards;
   const double ze = rim_height(g, sc.one_minus_cos);
   const double width2 = ze * ze / (re + rb) * (rc + re);
   return {dx, y, ray_height2(r, rc, rb, width2 + (1 - s) * re * re)};
@@ -115,8 +116,9 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE LuneRay lune_ray_sc(const CapGeometry& g, dou
   LuneRay l;
   l.sin_t = sin_t;
   l.cos_t = cos_t;
-  l.rc = circle_radius(g, l.cos_t);
-  l.rb = circle_radius(g, -l.cos_t);
+  const CircleRadii radii = circle_radii(g, l.cos_t);
+  l.rc = radii.forwards;
+  l.rb = radii.backwards;
   l.re = ellipse_radius(g, l.sin_t, l.cos_t);
   // sin, cos of theta' (tan theta' = |sin beta| tan theta), without dividing by ax
   // (scaled where both parts are tiny; a vertical ray on a segment ellipse, sin(beta) = 0,
