@@ -72,7 +72,7 @@ NUSSELT_HOST_DEVICE inline const char* status_message(Status s) {
 // eps = 1 - xe and kappa = eps - ax never come from a subtraction of nearly equal numbers.
 // No default member initialisers, so that a set-up writes each field once: CapGeometry{} is
 // the invalid geometry (every field zero), and build_cap_geometry writes every field of a
-// default-initialised one (a zero fill of the 280 bytes first cost ~10 % of a fully visible
+// default-initialised one (a zero fill of its 256 bytes first cost ~10 % of a fully visible
 // set-up and sample; tests/test_geometry.cpp checks that no field is left unwritten). The
 // doubles come first and the two one-byte fields last, with no padding between doubles.
 struct CapGeometry {
@@ -464,7 +464,8 @@ NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
   return Status::ok;
 }
 
-// Local-frame set-up into g (default-constructed): exact angles give the differences.
+// Local-frame set-up into g (may be default-initialised: on success every field is written;
+// a refusal writes nothing): exact angles give the differences.
 NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta) {
   const Status st = check_angles(&alpha, &beta);
   if (st != Status::ok) return st;

@@ -138,8 +138,8 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline GapSeries gap_series_sums(double v, 
 // h(w) = (G(v) - v^3/6) / v^5 at w = v^2 in [0, 1/4] (the series g above divided by v^5):
 // the degree-12 polynomial of its Taylor series economised on that interval by Chebyshev
 // truncation (tools/gap_polynomial.py, in exact rationals: truncation error below 2^-55.8 of
-// h). The first two terms by Horner's rule, which carry the rounding of the result
-// (h >= h(0) = 1/40, every term is below w times the one before), the rest by Estrin's
+// h). The first two terms by Horner's rule, which carry the rounding of the result (the
+// first is h(0) = 1/40, the rest add at most 10 %: h(1/4) = 0.02755), the rest by Estrin's
 // scheme: a chain of 7 multiply-adds.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial(double w) {
   const double w2 = w * w, w4 = w2 * w2;
@@ -153,7 +153,8 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial(double w) {
 }
 
 // h(w) for w in [1/4, 1/2] (v up to 1/sqrt(2)), in powers of u = w - 1/4: degree 14
-// (tools/gap_polynomial.py 14 1/4 1/2; truncation below 2^-57.2 of h), evaluated as above.
+// (tools/gap_polynomial.py 14 1/4 1/2; truncation below 2^-57.2 of h), evaluated as above
+// (the first term is h(1/4), the rest add at most 13 %: h(1/2) = 0.03101).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_upper(double w) {
   const double u = w - 0.25, u2 = u * u, u4 = u2 * u2;                // u exact (Sterbenz)
   const double e1 = 0x1.cc63a8b5c34ebp-8 + u * 0x1.4d72c111d6d7bp-8;  // p2, p3
