@@ -55,10 +55,11 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   const std::vector<double> alphas = {sun, 0.05, 0.4, 0.7, 0.785, 0.9, 1.0, 1.047, 1.3, 1.55};
   // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
   const std::vector<double> ratios = {-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.3, 0.8, 0.99};
-  // heights as fractions of yl: v = y / ay on both sides of the switch at 1/2
+  // heights as fractions of yl (v = y / ay), and the switches below
   const std::vector<double> fractions = {1e-6, 0.01, 0.1, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 1.0};
-  double worst_poly = 0, worst_series = 0,
-         worst_closed = 0; // v <= 1/2 (a^2 <= 1/2 or not), v > 1/2
+  // v <= 1/2 and a^2 > 1/2: series; v <= 1/sqrt(2) and a^2 <= 3/4: polynomial; else the closed
+  // form (a^2 <= 3/4) or the regrouping near a = 1
+  double worst_poly = 0, worst_series = 0, worst_closed = 0;
   int compared = 0;
   for (double a : alphas)
     for (double r : ratios) {
@@ -106,11 +107,12 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
 
 // The circular segment on a chord 2q (radial_map.h's lune sector area, every radial lune
 // step): the series below q = 1/4 and the angle form above, against (phi - sin phi)/2 in 113
-// bits (phi = 2 asin q; its difference loses ~3 bits per decade of q below 1, of 113).
+// bits (phi = 2 asin q). That difference cancels by 6 / phi^2 ~ 1.5 / q^2: from q = 1e-5 on
+// the reference keeps more than 75 bits.
 TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
   double worst_series = 0, worst_angle = 0;
   std::vector<double> qs;
-  for (double e = 1e-9; e < 1; e *= 1.0137) qs.push_back(e);
+  for (double e = 1e-5; e < 1; e *= 1.0137) qs.push_back(e);
   for (double x : {0.25, 1.0}) {
     double a = x, b = x;
     for (int k = 0; k < 32; ++k, a = std::nextafter(a, 0.0), b = std::nextafter(b, 2.0))
@@ -123,10 +125,10 @@ TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
     const double ulps = double(fabsq(q(got) - ref) / ref) / 2.220446049250313e-16;
     SCOPED_TRACE(testing::Message() << "q " << qd);
     if (qd <= 0.25) {
-      EXPECT_LE(ulps, 2.5); // measured 2.01 (the arcsine form it replaces: 3.63)
+      EXPECT_LE(ulps, 2.5); // measured 2.22 (the arcsine form it replaces: 4.65)
       worst_series = std::max(worst_series, ulps);
     } else {
-      EXPECT_LE(ulps, 8.0); // measured 4.51
+      EXPECT_LE(ulps, 8.0); // measured 5.44
       worst_angle = std::max(worst_angle, ulps);
     }
   }
