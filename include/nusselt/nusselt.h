@@ -2,6 +2,7 @@
 // Header-only, standard library only, host and CUDA device code. Start with ProjectedCap.
 #pragma once
 #include "cap_geometry.h"
+#include "cap_setup.h"
 #include "cone.h"
 #include "config.h"
 #include "map.h"

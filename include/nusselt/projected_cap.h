@@ -4,7 +4,7 @@
 #pragma once
 #include <cmath>
 
-#include "cap_geometry.h"
+#include "cap_setup.h"
 #include "cone.h"
 #include "map.h"
 #include "parallel_map.h"

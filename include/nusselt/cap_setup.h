@@ -1,0 +1,203 @@
+// The set-up of a CapGeometry: from the sines and cosines of the cap's angles (world space)
+// or from the angles themselves (local frame), once per (shading point, light). It decides
+// the configuration and computes everything the per-sample path reads (cap_geometry.h: the
+// fields and the region's measures, which the set-up uses too).
+#pragma once
+#include <cmath>
+
+#include "cap_geometry.h"
+
+namespace nusselt {
+
+namespace detail {
+
+// sin(d), and the half-angle sines h = sin(d/2), hp = sin((alpha + |beta|)/2), of the angle
+// difference d = alpha - |beta|: they carry every difference of nearly equal angles.
+struct AngleDifference {
+  double sin_d, h, hp;
+};
+
+// From exact angles (the local-frame set-up): alpha - |beta| is exact when small.
+NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double alpha, double beta) {
+  const double ab = ::fabs(beta);
+  return {sin_cos(alpha - ab).sin, sin_cos((alpha - ab) / 2).sin, sin_cos((alpha + ab) / 2).sin};
+}
+
+// sin(alpha - |beta|) from sines and cosines: the sign decides the configuration.
+NUSSELT_HOST_DEVICE inline double sin_difference(double sa, double ca, double sb, double cb) {
+  return sa * cb - ca * ::fabs(sb);
+}
+
+// The half-angle sines from sines and cosines (world-space set-ups, which know these and not
+// exact angles: an angle rounded near pi/2 does not determine its tiny cosine, and mixing
+// the two forms put the tangency point off the unit circle). d in [-pi/2, pi/2], so
+// cos d >= 0 and sin(d/2) = sin d / sqrt(2 (1 + cos d)); alpha + |beta| in [0, pi].
+NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca, double sb,
+                                                            double cb) {
+  const double asb = ::fabs(sb);
+  const double sd = sa * cb - ca * asb, cd = ca * cb + sa * asb;
+  const double sp = sa * cb + ca * asb, cp = ca * cb - sa * asb;
+  const double hp = cp > 0 ? sp / ::sqrt(2 * (1 + cp)) : ::sqrt((1 - cp) / 2);
+  return {sd, sd / ::sqrt(2 * (1 + cd)), hp};
+}
+
+// The set-up proper, in place, from the sines and cosines of valid angles (sa, ca >= 0,
+// cb >= 0) and sin(alpha - |beta|), whose sign decides the configuration (one consistent
+// description). ad gives the half-angle sines; null: from the sines and cosines, and only
+// where the configuration uses them. A fully visible cap needs no transcendental function;
+// the partial configurations compute their tangency point and areas here, once.
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp);
+
+// The fields of partial visibility, zero (a fully visible or invisible cap).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
+  g.kappa = g.ay2_minus_ax = g.xl = g.yl = g.ay2_minus_yl2 = g.dxl = 0;
+  g.phi_l = g.phi_l_top = g.psi_l = g.half_lune = 0;
+  g.parallel_switch = g.radial_switch = g.radial_switch_angle = g.radial_switch_rest = 0;
+  g.lune_rays_from_top = false;
+}
+
+// Writes every field of g (which may be default-initialised: see CapGeometry).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
+                                                           double sb, double cb, double sin_d,
+                                                           const AngleDifference* ad) {
+  g.sin_alpha = sa;
+  g.cos_alpha = ca;
+  g.sin_beta = sb;
+  g.cos_beta = cb;
+  g.abs_sin_beta = ::fabs(sb);
+  g.one_minus_cos_alpha = sa * sa / (1 + ca); // 2 sin^2(alpha/2), ca >= 0
+  g.solid_angle = kTwoPi * g.one_minus_cos_alpha;
+  if (!(sa > 0) || (sb < 0 && !(sin_d > 0))) { // alpha = 0 or beta <= -alpha
+    g.config = Configuration::invisible;
+    g.xe = g.eps = g.one_minus_xe2 = g.ax = g.ay = g.cos2_alpha = 0;
+    g.sin_alpha_minus_abs_beta = g.cos_alpha_minus_cos_beta = 0;
+    g.half_ellipse = g.projected_solid_angle = 0;
+    clear_partial(g);
+    return;
+  }
+  g.xe = ca * cb;
+  g.eps = g.one_minus_cos_alpha + ca * (sb * sb / (1 + cb)); // (1 - cos a) + cos a (1 - cos b)
+  g.one_minus_xe2 = g.eps * (2 - g.eps);
+  g.ax = sa * g.abs_sin_beta;
+  g.ay = sa;
+  g.cos2_alpha = ca * ca;
+  g.sin_alpha_minus_abs_beta = sin_d;
+  if (!(sin_d > 0)) { // beta >= alpha
+    g.config = Configuration::ellipse;
+    // 2 sin((a+b)/2) sin((b-a)/2) >= 0 from exact angles; from sines and cosines, as
+    // (cos^2 a - cos^2 b) / (cos a + cos b) = sin(b - a) sin(b + a) / (cos a + cos b)
+    // (sin_d = 0: cos a = cos b, also where both cosines vanish)
+    g.cos_alpha_minus_cos_beta = ad          ? -2 * ad->hp * ad->h
+                                 : sin_d < 0 ? -sin_d * (sa * cb + ca * sb) / (ca + cb)
+                                             : 0;
+    g.half_ellipse = kPi * g.ax * g.ay / 2;
+    g.projected_solid_angle = 2 * g.half_ellipse;
+    clear_partial(g);
+    return;
+  }
+  g.cos_alpha_minus_cos_beta = 0;
+  const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
+  build_partial_geometry(g, a.h, a.hp);
+}
+
+// Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the
+// fully visible set-up stays small enough to inline.
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp) {
+  const double sa = g.sin_alpha, ca = g.cos_alpha, sb = g.sin_beta, cb = g.cos_beta;
+  const double sin_d = g.sin_alpha_minus_abs_beta;
+  g.config = sb >= 0 ? Configuration::ellipse_lune : Configuration::lune;
+  g.kappa = 2 * h * h; // 1 - cos(alpha - |beta|)
+  // sin(a) - |sin(b)| = (cos b - cos a)(cos b + cos a)/(sin a + |sin b|), cos b - cos a = 2 hp h
+  g.ay2_minus_ax = sa * 2 * hp * h * (cb + ca) / (sa + g.abs_sin_beta);
+  // alpha + |beta| may approach pi, where the sine of the rounded sum loses digits
+  const double sin_alpha_plus_abs_beta = sa * cb + ca * g.abs_sin_beta;
+  g.xl = ca / cb;
+  // yl = sqrt(sin(alpha - beta) sin(alpha + beta)) / cos(beta)
+  g.yl = min_of(g.ay, ::sqrt(sin_d * sin_alpha_plus_abs_beta) / cb);
+  g.ay2_minus_yl2 = sqr(sb * ca / cb);
+  g.dxl = ca * sb * sb / cb;
+  // the smaller of phi_l and pi/2 - phi_l from its own arctan, the larger as the complement
+  // (within an ulp of it, the angle being above pi/4)
+  g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
+  if (g.lune_rays_from_top) {
+    g.phi_l_top = arctan2(g.dxl, g.yl);
+    g.phi_l = kHalfPi - g.phi_l_top;
+  } else {
+    g.phi_l = arctan2(g.yl, g.dxl);
+    g.phi_l_top = kHalfPi - g.phi_l;
+  }
+  const LuneSweep at_yl = lune_sweep(g, g.yl);
+  g.half_lune = at_yl.area;
+  if (g.config == Configuration::ellipse_lune) {
+    g.psi_l = arctan2(g.yl, g.xl);
+    g.half_ellipse = kPi * g.ax * g.ay / 2;
+    // as parallel_map.h's lower_band_area at yl, bit for bit
+    g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, at_yl);
+    g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
+    // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
+    g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);
+    g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
+  } else { // the lune: the ellipse below the horizon is not part of the region
+    g.half_ellipse = 0;
+    g.psi_l = g.parallel_switch = g.radial_switch = g.radial_switch_angle = 0;
+    g.radial_switch_rest = 0;
+  }
+  g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
+}
+
+// Checks the angles: finite, alpha in [0, pi/2], beta in [-pi/2, pi/2]. float(pi/2) lies
+// 4.4e-8 above pi/2: angles within 1e-7 of +-pi/2 are taken as +-pi/2.
+NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
+  const double limit = kHalfPi + 1e-7;
+  if (!is_finite(*alpha) || !is_finite(*beta)) return Status::not_finite;
+  if (!(*alpha >= 0 && *alpha <= limit)) return Status::alpha_out_of_range;
+  if (!(*beta >= -limit && *beta <= limit)) return Status::beta_out_of_range;
+  *alpha = min_of(*alpha, kHalfPi);
+  *beta = max_of(-kHalfPi, min_of(*beta, kHalfPi));
+  return Status::ok;
+}
+
+// Local-frame set-up into g (may be default-initialised: on success every field is written;
+// a refusal writes nothing): exact angles give the differences.
+NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta) {
+  const Status st = check_angles(&alpha, &beta);
+  if (st != Status::ok) return st;
+  const SinCos a = sin_cos(alpha), b = sin_cos(beta);
+  const AngleDifference ad = angle_difference(alpha, beta);
+  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad);
+  return st;
+}
+
+} // namespace detail
+
+// Set-up from the local angles: alpha = cap half-angle, beta = elevation of the cap centre
+// above the tangent plane. Invalid input gives Configuration::invalid and a Status.
+NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double beta,
+                                                         Status* status = nullptr) {
+  CapGeometry g;
+  const Status st = detail::set_up_local(g, alpha, beta);
+  if (status) *status = st;
+  if (st != Status::ok) g = CapGeometry{};
+  return g;
+}
+
+// The policy for a point inside (or on) the sphere: every direction sees the light, so the
+// projected maps sample the whole unit disk (the cosine-weighted hemisphere, F = pi) - the
+// projection of the hemispherical cap about the normal - and the cone strategy samples the
+// whole sphere of directions uniformly (solid angle 4 pi).
+namespace detail {
+NUSSELT_HOST_DEVICE inline void set_up_inside(CapGeometry& g) {
+  build_cap_geometry(g, 1, 0, 1, 0, 0, nullptr); // alpha = beta = pi/2, exactly
+  g.config = Configuration::inside;
+  g.one_minus_cos_alpha = 2;
+  g.solid_angle = 4 * kPi;
+}
+} // namespace detail
+
+NUSSELT_HOST_DEVICE inline CapGeometry make_inside_geometry() {
+  CapGeometry g;
+  detail::set_up_inside(g);
+  return g;
+}
+
+} // namespace nusselt
