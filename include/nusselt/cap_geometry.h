@@ -194,11 +194,6 @@ NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, doubl
   return g.ax * g.ay * (detail::arctan2(v, c) + v * c) / 2; // (2 phi + sin 2 phi)/4, v = sin phi
 }
 
-// ApC(y) = eps y - G(y): area between x = xe and the unit circle, heights 0..y.
-NUSSELT_HOST_DEVICE inline double circle_sweep_area(const CapGeometry& g, double y) {
-  return g.eps * y - circle_gap_area(y);
-}
-
 // A(y) with v = min(1, y / ay) and G(v), which every branch computes on the way: the ellipse's
 // sweep area at the same height follows from it (ellipse_sweep_area below).
 struct LuneSweep {

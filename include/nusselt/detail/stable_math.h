@@ -206,16 +206,6 @@ scaled_circle_gap_area_difference_near_one(double a, double one_minus_a2, double
          arcsin(v * e / (cy + a * cv)) / 2;
 }
 
-// d/dy D(y, a) = a^2 g(y/a) - g(y) = y^2 v^2 (1 - a^2) / ((1 + s_v)(1 + s_y)(s_y + s_v)),
-// s_v = sqrt(1 - v^2), s_y = sqrt(1 - y^2): positive, no cancellation.
-NUSSELT_HOST_DEVICE inline double scaled_circle_gap_difference(double y, double a,
-                                                               double one_minus_a2) {
-  if (!(one_minus_a2 > 0)) return 0;
-  const double v = min_of(1.0, y / a);
-  const double sv = ::sqrt((1 - v) * (1 + v)), sy = ::sqrt(sv * sv + v * v * one_minus_a2);
-  return y * y * v * v * one_minus_a2 / ((1 + sv) * (1 + sy) * (sy + sv));
-}
-
 // Result of a one-dimensional inversion, with the work it took (tests bound it).
 struct Solve {
   double x;
