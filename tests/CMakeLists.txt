@@ -4,6 +4,7 @@ include(GoogleTest)
 # Core library tests: one executable, every test registered with ctest.
 add_executable(nusselt_core_tests
   reference_integral.cpp
+  test_band.cpp
   test_geometry.cpp
   test_heights.cpp
   test_lune_area.cpp
@@ -13,7 +14,7 @@ add_executable(nusselt_core_tests
 # nusselt::selftest: the invariant checks shared with `nusselt selftest` and the fuzzers
 target_link_libraries(nusselt_core_tests PRIVATE nusselt::core nusselt::common nusselt::selftest
   GTest::gtest_main nusselt_warnings)
-# test_heights.cpp's and test_lune_area.cpp's 113-bit reference: GCC's libquadmath (part of every Debian GCC)
+# test_band.cpp's, test_heights.cpp's and test_lune_area.cpp's 113-bit reference: GCC's libquadmath (part of every Debian GCC)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_link_libraries(nusselt_core_tests PRIVATE quadmath)
   target_compile_definitions(nusselt_core_tests PRIVATE NUSSELT_TEST_QUADMATH=1)

@@ -16,36 +16,61 @@ struct BandAngle {
   int iterations;
 };
 
+// The guesses (tools/band_guess.py: interpolants at Chebyshev points, Estrin's scheme; their
+// accuracy only decides that one Halley step suffices). Below c = pi/2 + 1 (phi <= pi/4),
+// phi = c P(c^2), largest relative error 2.9e-7.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess(double c) {
+  const double x = c * c, x2 = x * x, x4 = x2 * x2;
+  const double e0 = 0.25000003390921527 + x * 0.005207505287846202;
+  const double e1 = 0.00026369376742237425 + x * 1.1757036133683959e-05;
+  const double e2 = 4.8003225952976367e-06 + x * -1.3464008363944671e-06;
+  const double e3 = 3.2947001896061971e-07 + x * -3.7723544122098834e-08;
+  return c * ((e0 + x2 * e1) + x4 * ((e2 + x2 * e3) + x4 * 2.0106214323342079e-09));
+}
+
+// Above, psi = pi/2 - phi solves 2 psi - sin 2 psi = m = pi - c (m <= pi/2 - 1), a cube root
+// at m = 0: psi = q Q(q^2), q = (3m/4)^(1/3), largest relative error 3.5e-8.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
+  const double q = ::cbrt(0.75 * m), x = q * q, x2 = x * x;
+  const double e0 = 1.0000000306939372 + x * 0.066663973636401669;
+  const double e1 = 0.011465850855152353 + x * 0.0023628062426728148;
+  return q * ((e0 + x2 * e1) + x2 * x2 * 0.00096490815529395055);
+}
+
+// One Halley step from a0 (sines sc) for f(a) = target, residual r = f(a0) - target, f' = d,
+// f'' = dd: a1 = a0 - h, h = (r / d) / (1 - (r / d) dd / (2 d)); sin and cos of a1 by the
+// addition formulas with 1 - cos h = h^2/2, sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms
+// are below 1e-32 relative), each a correction added to sin a0 or cos a0 (one rounding).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos halley_rotate(SinCos sc, double r, double d, double dd) {
+  const double step = r / d, h = step / (1 - step * dd / (2 * d));
+  const double omc = h * h / 2, sh = h - h * omc / 3;
+  return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + (sc.sin * sh - sc.cos * omc), 0};
+}
+
+// One Halley step, not a loop: from an error e0, Halley's step leaves K e0^3 with
+// K = (f''/(2f'))^2 - f'''/(6f'). For f = 2 phi + sin 2 phi on [0, pi/4], K = (2 tan^2 phi + 1)/3
+// <= 1, so the error after the step is below (2.9e-7)^3 phi = 2.4e-20 phi; for
+// g = 2 psi - sin 2 psi, K psi^2 = (2 psi^2 cot^2 psi + psi^2)/3 <= 0.87: relative error below
+// 0.87 (3.5e-8)^3. What is left is the rounding of the residual: measured 1.25 ulps in sin
+// and cos of phi (relative, 2^-52) against a 113-bit root (tests/test_band.cpp).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double c, double c_comp) {
   if (!(c > 0)) return {0, 1, 0};      // bottom of the band
   if (!(c_comp > 0)) return {1, 0, 0}; // top of the ellipse
   if (c <= kHalfPi + 1) {
-    // w + sin w = c on [0, pi/2]; f' = 1 + cos w in [1, 2], f'' = -sin w (Halley, from the
-    // sine the step has). Guess from w + sin w ~ 2w - w^3/6.
-    const double w0 = c / 2 + c * c * c / 96;
-    const Solve r = solve_increasing_curved(
-        [](double w, double* d, double* dd) {
-          const SinCos sc = sin_cos(w);
-          *d = 1 + sc.cos;
-          *dd = -sc.sin;
-          return w + sc.sin;
-        },
-        c, 0.0, kHalfPi, w0);
-    const SinCos h = sin_cos(r.x / 2);
-    return {h.sin, h.cos, r.iterations};
+    // f = 2 phi + sin 2 phi, f' = 4 cos^2 phi, f'' = -4 sin 2 phi
+    const double p0 = band_angle_guess(c);
+    const SinCos sc = sin_cos(p0);
+    const double s2 = 2 * sc.sin * sc.cos;
+    const SinCos p = halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -4 * s2);
+    return {p.sin, p.cos, 1};
   }
-  // Near the top use v = pi - w:  v - sin v = pi - c, a cube root at v = 0 (f'' = sin v).
-  const double m = c_comp;
-  const Solve r = solve_increasing_curved(
-      [](double v, double* d, double* dd) {
-        const SinCos sc = sin_cos(v);
-        *d = sc.one_minus_cos;
-        *dd = sc.sin;
-        return x_minus_sin(v, sc.sin);
-      },
-      m, 0.0, kHalfPi, ::cbrt(6 * m));
-  const SinCos h = sin_cos(r.x / 2);
-  return {h.cos, h.sin, r.iterations}; // phi = (pi - v)/2
+  // g = 2 psi - sin 2 psi = 2 (psi - sin psi) + 2 sin psi (1 - cos psi): two terms >= 0, no
+  // cancellation; g' = 4 sin^2 psi, g'' = 4 sin 2 psi
+  const double p0 = band_angle_guess_top(c_comp);
+  const SinCos sc = sin_cos(p0);
+  const double r = 2 * (x_minus_sin(p0, sc.sin) + sc.sin * sc.one_minus_cos) - c_comp;
+  const SinCos p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, 8 * sc.sin * sc.cos);
+  return {p.cos, p.sin, 1}; // phi = pi/2 - psi
 }
 
 // Upper band of the ellipse, where the sweep area is 2 ApE(y) + L and the chord spans the
