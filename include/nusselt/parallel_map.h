@@ -107,11 +107,17 @@ NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y
   return s.area + 2 * ellipse_sweep_area(g, s);
 }
 
+// f' = w(y) = (c - xe) + x_ell, f'' = w'(y) = -y (1 / c + sin^2(beta) / x_ell) (Halley's
+// step; as in the lune, the curvature only shapes the step).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
-  const Solve r = solve_increasing(
-      [&g](double y, double* d) {
-        *d = lower_band_width(g, y);
+  const Solve r = solve_increasing_curved(
+      [&g](double y, double* d, double* dd) {
+        const CircleAt ca = circle_at(g, y);
+        const double half = ellipse_half_width(g, y);
+        *d = ca.to_circle + half;
+        const double curv = -y * (1 / ca.c + g.abs_sin_beta * g.abs_sin_beta / half);
+        *dd = is_finite(curv) ? curv : 0;
         return lower_band_area(g, y);
       },
       area, 0.0, g.yl, g.yl * area / g.parallel_switch, 0.0, g.parallel_switch);
