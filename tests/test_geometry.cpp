@@ -303,6 +303,28 @@ TEST(FastMath, AsinWithinTwoAndAHalfUlpOnTheUnitInterval) {
   EXPECT_TRUE(std::isnan(detail::arcsin(1.0000000000000002)));
 }
 
+// cube_root (the solvers' guesses) to 1e-14 relative over every magnitude, and the cubic model
+// root of the radial circle sector's guess (radial_map.h) to 1e-6 of its 64-bit root: as good a
+// start as the exact root (the Kepler solve's step counts are the same).
+TEST(FastMath, CubeRootForTheGuessesWithinItsBound) {
+  double e = 0;
+  for (double x = 1e-300; x < 1e300; x *= 1.000123)
+    e = std::fmax(e, double(std::fabs(detail::cube_root(x) / cbrtl((long double)x) - 1)));
+  for (double x : {0.0, 0x1p-1074, 1e-310, 1e305}) EXPECT_EQ(detail::cube_root(x), std::cbrt(x));
+  std::printf("cube_root max relative error %.3g\n", e); // measured 6.4e-15
+  EXPECT_LE(e, 1e-14);
+  double ec = 0;
+  for (double p = 1e-12; p < 1e3; p *= 1.37)
+    for (double q = 1e-15; q < 1e4; q *= 1.41) {
+      const double t = detail::kepler_cubic_guess(p, q);
+      long double r = cbrtl((long double)q);
+      for (int i = 0; i < 100; ++i) r -= (r * (r * r + p) - q) / (3 * r * r + p);
+      ec = std::fmax(ec, double(std::fabs(t / r - 1)));
+    }
+  std::printf("cubic guess max relative error %.3g\n", ec); // measured 4.6e-7
+  EXPECT_LE(ec, 1e-6);
+}
+
 TEST(FastMath, MinMaxFollowFminFmax) {
   const double v[] = {-1.0, 0.0, 2.5, HUGE_VAL, -HUGE_VAL, NAN};
   for (double a : v)

@@ -31,7 +31,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess(double c) {
 // Above, psi = pi/2 - phi solves 2 psi - sin 2 psi = m = pi - c (m <= pi/2 - 1), a cube root
 // at m = 0: psi = q Q(q^2), q = (3m/4)^(1/3), largest relative error 3.5e-8.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
-  const double q = ::cbrt(0.75 * m), x = q * q, x2 = x * x;
+  const double q = cube_root(0.75 * m), x = q * q, x2 = x * x;
   const double e0 = 1.0000000306939372 + x * 0.066663973636401669;
   const double e1 = 0.011465850855152353 + x * 0.0023628062426728148;
   return q * ((e0 + x2 * e1) + x2 * x2 * 0.00096490815529395055);

@@ -77,13 +77,26 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_whole_ellipse(const CapGeometry& g,
           g.sin_alpha * g.sin_alpha * one_minus_s + k * k};
 }
 
+// The root of t^3 + p t = q (p, q >= 0): from the smaller of its two upper bounds q / p and
+// q^(1/3), two Halley steps on the cubic (f' = 3t^2 + p, f'' = 6t; the denominator
+// 6t^4 + 3pt^2 + p^2 + 3tq stays positive), with no transcendental function (the hyperbolic
+// form sinh(asinh(.) / 3) cost glibc ~300 instructions; this guess only starts the solve).
+NUSSELT_HOST_DEVICE inline double kepler_cubic_guess(double p, double q) {
+  double t = min_of(q / p, cube_root(q));
+  for (int k = 0; k < 2; ++k) {
+    const double f = t * (t * t + p) - q, d = 3 * t * t + p;
+    t -= f * d / (d * d - 3 * t * f);
+  }
+  return t;
+}
+
 // Ellipse+lune below the switch angle: the sector reaches the circle. With psi the polar
 // angle about the origin of the circle point, its area is Kepler's equation
-// (psi - xe sin psi)/2 = area, solved with a cubic guess (psi^3/6 + eps psi = 2 area).
-// With lambda = sqrt(s) = r / r_c: z^2 = (1 - lambda)((1 - xe^2) + lambda r_c^2).
+// (psi - xe sin psi)/2 = area, solved from the root of its cubic model psi^3/6 + eps psi =
+// 2 area. With lambda = sqrt(s) = r / r_c: z^2 = (1 - lambda)((1 - xe^2) + lambda r_c^2).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 radial_circle_sector(const CapGeometry& g, double s, double area, int* it) {
-  const double guess = monotone_cubic_root(6 * g.eps, -12 * area);
+  const double guess = kepler_cubic_guess(6 * g.eps, 12 * area);
   // f' = (1 - xe cos psi)/2, f'' = xe sin(psi)/2: Halley's step for free
   const Solve r = solve_increasing_curved(
       [&g](double psi, double* d, double* dd) {

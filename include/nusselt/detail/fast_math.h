@@ -5,6 +5,8 @@
 // the correctly rounded library functions they replace (docs/numerics.md).
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "../config.h"
 
@@ -82,6 +84,28 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   // x = pi/2 + r; below 1.2, 1 + sin r would lose a bit: the kernel covers it
   if (n == 1) return {sign * (1 - omcr), -sr, a <= 1.2 ? one_minus_cos_kernel(a) : 1 + sr};
   return {-sign * sr, omcr - 1, 2 - omcr}; // x = pi + r
+}
+
+// The cube root for the solvers' first guesses, to 1e-14 relative (not a correctly rounded
+// cbrt, which costs glibc ~130 instructions): the exponent divided by three in the bits
+// (fdlibm's constant, 5 correct bits), then two Halley steps y (y^3 + 2x) / (2y^3 + x), each
+// tripling the correct bits. Arguments outside [2^-900, 2^900] (and 0, inf, NaN) take cbrt.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double cube_root(double x) {
+#if defined(__CUDA_ARCH__)
+  return ::cbrt(x);
+#else
+  if (!(x >= 0x1p-900 && x <= 0x1p900)) return ::cbrt(x);
+  std::uint64_t i;
+  std::memcpy(&i, &x, sizeof i);
+  i = i / 3 + (std::uint64_t(715094163) << 32);
+  double y;
+  std::memcpy(&y, &i, sizeof y);
+  for (int k = 0; k < 2; ++k) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2 * x) / (2 * y3 + x);
+  }
+  return y;
+#endif
 }
 
 // sin_cos for |x| <= 1/16 (a sun's angular radius): the series stop at x^9 and x^10, whose

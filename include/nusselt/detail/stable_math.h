@@ -316,11 +316,5 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, d
   return {x, kMaxSolveIterations};
 }
 
-// Real root of t^3 + p t + q = 0 for p > 0 (monotone cubic), the stable hyperbolic form.
-NUSSELT_HOST_DEVICE inline double monotone_cubic_root(double p, double q) {
-  const double s = ::sqrt(p / 3);
-  return -2 * s * ::sinh(::asinh(1.5 * q / (p * s)) / 3);
-}
-
 } // namespace detail
 } // namespace nusselt
