@@ -349,8 +349,8 @@ TEST(Solve, PredictedStopReturnsTheRootToAnUlp) {
     const double c = (nusselt::kHalfPi + 1) * k / 2000;
     long double ref = c / 2;
     for (int i = 0; i < 60; ++i) ref -= (ref + sinl(ref) - c) / (1 + cosl(ref));
-    const Solve n = nusselt::detail::solve_increasing(
-        [](double w, double* d) {
+    const Solve n = nusselt::detail::solve_increasing_curved( // f'' = 0: Newton
+        [](double w, double* d, double*) {
           *d = 1 + std::cos(w);
           return w + std::sin(w);
         },
@@ -384,8 +384,8 @@ TEST(Solve, HalleyReachesTheNewtonRootInFewerSteps) {
   long newton_steps = 0, halley_steps = 0;
   for (int k = 1; k < 1000; ++k) {
     const double target = f(2.0) * k / 1000;
-    const Solve n = nusselt::detail::solve_increasing(
-        [&](double x, double* d) {
+    const Solve n = nusselt::detail::solve_increasing_curved( // f'' = 0: Newton
+        [&](double x, double* d, double*) {
           *d = 3 * x * x + 0.01;
           return f(x);
         },

@@ -1,8 +1,9 @@
 // Inline elementary functions for the hot path, on the reduced ranges the geometry
 // guarantees: no errno, no out-of-line calls, the same code on host and device. Each is
-// accurate to about 1 ulp of double (tests/test_fast_math.cpp measures the maximum error
-// densely against long double), so the core's double results stay at the precision of
-// the correctly rounded library functions they replace (docs/numerics.md).
+// accurate to about 1 ulp of double (tests/test_geometry.cpp, FastMath.*, measures the
+// maximum error densely against long double), so the core's double results stay at the
+// precision of the correctly rounded library functions they replace (docs/numerics.md);
+// cube_root, for first guesses only, to 1e-14 relative.
 #pragma once
 #include <cmath>
 #include <cstdint>

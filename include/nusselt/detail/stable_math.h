@@ -291,30 +291,5 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
   return {x, kMaxSolveIterations};
 }
 
-// Newton steps only: fn(x, &dfdx) returns f(x) (the curved solve with f'' = 0, kept apart so
-// that its callers inline as before).
-template <class Fn>
-NUSSELT_HOST_DEVICE inline Solve solve_increasing(const Fn& fn, double target, double lo, double hi,
-                                                  double x, double f_lo = 0,
-                                                  double f_hi = 1.0 / 0.0) {
-  if (!(target > f_lo)) return {lo, 0};
-  if (!(target < f_hi)) return {hi, 0};
-  if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
-  double prev = 0; // the last Newton/Halley step's length
-  for (int i = 1; i <= kMaxSolveIterations; ++i) {
-    double d = 0;
-    const double r = fn(x, &d) - target;
-    if (r == 0) return {x, i};
-    if (r < 0)
-      lo = x;
-    else
-      hi = x;
-    const StepEnd e = end_of_step(x, x - r / d, lo, hi, &prev);
-    if (e.done) return {e.x, i};
-    x = e.x;
-  }
-  return {x, kMaxSolveIterations};
-}
-
 } // namespace detail
 } // namespace nusselt
