@@ -98,12 +98,12 @@ struct CapGeometry {
   double xl, yl;              // tangency point of ellipse and unit circle
   double ay2_minus_yl2;       // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
   double dxl;                 // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
-  double phi_l;               // its polar angle about the ellipse centre
-  double phi_l_top;           // pi/2 - phi_l = atan2(dxl, yl), exact when small
+  double phi_l;               // lune: its polar angle about the ellipse centre
+  double phi_l_top;           // lune: pi/2 - phi_l = atan2(dxl, yl), exact when small
   double psi_l;               // ellipse+lune: its polar angle about the origin
   double half_lune;           // L: half the lune area
   double parallel_switch;     // ellipse+lune: area of the band 0 <= y <= yl (upper half)
-  double radial_switch;       // ellipse+lune: sector area up to phi_l
+  double radial_switch;       // ellipse+lune: sector area up to the ray through (xl, yl)
   double radial_switch_angle; // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
   double radial_switch_rest;  // ellipse+lune: (pi - theta'_l) ax ay / 2 beyond it
   bool lune_rays_from_top;    // lune: rays named by their angle from the vertical

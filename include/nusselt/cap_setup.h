@@ -116,18 +116,22 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
   g.yl = min_of(g.ay, ::sqrt(sin_d * sin_alpha_plus_abs_beta) / cb);
   g.ay2_minus_yl2 = sqr(sb * ca / cb);
   g.dxl = ca * sb * sb / cb;
-  // the smaller of phi_l and pi/2 - phi_l from its own arctan, the larger as the complement
-  // (within an ulp of it, the angle being above pi/4)
-  g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
-  if (g.lune_rays_from_top) {
+  const LuneSweep at_yl = lune_sweep(g, g.yl);
+  g.half_lune = at_yl.area;
+  // The lune's rays end at the angle phi_l of (dxl, yl) (the ellipse+lune's inverse tests
+  // the side of that ray by a cross product, radial_map_inverse): the smaller of phi_l and
+  // pi/2 - phi_l from its own arctan, the larger as the complement (within an ulp of it,
+  // the angle being above pi/4).
+  g.lune_rays_from_top = g.config == Configuration::lune && g.dxl < g.yl; // phi_l > pi/4
+  if (g.config != Configuration::lune) {
+    g.phi_l = g.phi_l_top = 0;
+  } else if (g.lune_rays_from_top) {
     g.phi_l_top = arctan2(g.dxl, g.yl);
     g.phi_l = kHalfPi - g.phi_l_top;
   } else {
     g.phi_l = arctan2(g.yl, g.dxl);
     g.phi_l_top = kHalfPi - g.phi_l;
   }
-  const LuneSweep at_yl = lune_sweep(g, g.yl);
-  g.half_lune = at_yl.area;
   if (g.config == Configuration::ellipse_lune) {
     g.psi_l = arctan2(g.yl, g.xl);
     g.half_ellipse = kPi * g.ax * g.ay / 2;

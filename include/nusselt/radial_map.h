@@ -269,10 +269,11 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
   using namespace detail;
   const double y = ::fabs(p.y);
   double area = 0, s = 0;
-  const double theta = ::atan2(y, p.dx); // see lune_ray
-  const bool sector =
-      g.config == Configuration::ellipse || g.config == Configuration::inside ||
-      (g.config == Configuration::ellipse_lune && theta > g.phi_l && g.radial_switch_rest > 0);
+  // ellipse+lune: beyond the ray through the tangency point (dxl, yl), the ellipse sector
+  // (the point's angle about the ellipse centre above that ray's: a cross product)
+  const bool sector = g.config == Configuration::ellipse || g.config == Configuration::inside ||
+                      (g.config == Configuration::ellipse_lune && g.dxl * y > g.yl * p.dx &&
+                       g.radial_switch_rest > 0);
   if (sector) {
     double ex = scaled_dx(g, p.dx), ey = detail::min_of(1.0, y / g.ay);
     if (ex * ex + ey * ey > 1) onto_rim(g, false, &ex, &ey); // outside by rounding
