@@ -54,8 +54,8 @@ double rel_ulps(double got, q ref) {
   return double(fabsq(q(got) - ref) / fabsq(ref)) / 2.220446049250313e-16;
 }
 
-// The bounds the one-step proof takes (parallel_map.h): relative error <= 2.9e-7 below the
-// switch and 3.5e-8 above (tools/band_guess.py measured 2.90e-7 and 3.52e-8 on 4000 points).
+// The bounds the one-step proof takes (parallel_map.h): relative error below 3e-7 below the
+// switch and 3.6e-8 above (tools/band_guess.py measured 2.90e-7 and 3.52e-8 on 4000 points).
 TEST(Band, GuessesAreWithinTheOneStepBounds) {
   double worst = 0, worst_top = 0;
   for (double u : band_grid()) {
@@ -67,8 +67,8 @@ TEST(Band, GuessesAreWithinTheOneStepBounds) {
       worst_top = std::max(
           worst_top, double(fabsq(detail::band_angle_guess_top(m) / band_root(c, m, true) - 1)));
   }
-  EXPECT_LE(worst, 2.95e-7);
-  EXPECT_LE(worst_top, 3.55e-8);
+  EXPECT_LE(worst, 3e-7);
+  EXPECT_LE(worst_top, 3.6e-8);
   std::printf("band guesses: relative error %.3g below the switch, %.3g above\n", worst, worst_top);
 }
 

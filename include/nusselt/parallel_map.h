@@ -18,7 +18,7 @@ struct BandAngle {
 
 // The guesses (tools/band_guess.py: interpolants at Chebyshev points, Estrin's scheme; their
 // accuracy only decides that one Halley step suffices). Below c = pi/2 + 1 (phi <= pi/4),
-// phi = c P(c^2), largest relative error 2.9e-7.
+// phi = c P(c^2), relative error below 3e-7 (measured 2.90e-7).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess(double c) {
   const double x = c * c, x2 = x * x, x4 = x2 * x2;
   const double e0 = 0.25000003390921527 + x * 0.005207505287846202;
@@ -29,7 +29,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess(double c) {
 }
 
 // Above, psi = pi/2 - phi solves 2 psi - sin 2 psi = m = pi - c (m <= pi/2 - 1), a cube root
-// at m = 0: psi = q Q(q^2), q = (3m/4)^(1/3), largest relative error 3.5e-8.
+// at m = 0: psi = q Q(q^2), q = (3m/4)^(1/3), relative error below 3.6e-8 (measured 3.52e-8).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
   const double q = cube_root(0.75 * m), x = q * q, x2 = x * x;
   const double e0 = 1.0000000306939372 + x * 0.066663973636401669;
@@ -49,9 +49,9 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos halley_rotate(SinCos sc, double r, dou
 
 // One Halley step, not a loop: from an error e0, Halley's step leaves K e0^3 with
 // K = (f''/(2f'))^2 - f'''/(6f'). For f = 2 phi + sin 2 phi on [0, pi/4], K = (2 tan^2 phi + 1)/3
-// <= 1, so the error after the step is below (2.9e-7)^3 phi = 2.4e-20 phi; for
+// <= 1, so the error after the step is below (3e-7)^3 phi = 2.7e-20 phi; for
 // g = 2 psi - sin 2 psi, K psi^2 = (2 psi^2 cot^2 psi + psi^2)/3 <= 0.87: relative error below
-// 0.87 (3.5e-8)^3. What is left is the rounding of the residual: measured 1.25 ulps in sin
+// 0.87 (3.6e-8)^3. What is left is the rounding of the residual: measured 1.25 ulps in sin
 // and cos of phi (relative, 2^-52) against a 113-bit root (tests/test_band.cpp).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double c, double c_comp) {
   if (!(c > 0)) return {0, 1, 0};      // bottom of the band
