@@ -40,7 +40,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
 // One Halley step from a0 (sines sc) for f(a) = target, residual r = f(a0) - target, f' = d,
 // f'' = dd: a1 = a0 - h, h = (r / d) / (1 - (r / d) dd / (2 d)); sin and cos of a1 by the
 // addition formulas with 1 - cos h = h^2/2, sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms
-// are below 1e-32 relative), each a correction added to sin a0 or cos a0 (one rounding).
+// are below 4e-28 relative), each a correction added to sin a0 or cos a0 (one rounding).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos halley_rotate(SinCos sc, double r, double d, double dd) {
   const double step = r / d, h = step / (1 - step * dd / (2 * d));
   const double omc = h * h / 2, sh = h - h * omc / 3;
