@@ -5,7 +5,17 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+// GCC 12's <regex> under -O3 -fsanitize=address trips -Wmaybe-uninitialized inside
+// libstdc++ (std::function in regex_automaton.h; a false positive of the header, not of
+// this file): silenced for that header alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <regex>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <string>
 #include <vector>
 
