@@ -262,17 +262,10 @@ NUSSELT_HOST_DEVICE inline double circle_sector_area_psi(const CapGeometry& g, d
   return (x_minus_sin(psi, sin_psi) + g.eps * sin_psi) / 2;
 }
 
-// Distance from the ellipse centre to the unit circle along angle theta:
-// r_c = (1 - xe^2) / (sqrt(1 - xe^2 sin^2) + xe cos)  (no cancellation for xe -> 1).
-NUSSELT_HOST_DEVICE inline double circle_radius(const CapGeometry& g, double cos_t) {
-  const double disc = g.one_minus_xe2 + g.xe * g.xe * cos_t * cos_t; // 1 - xe^2 sin^2
-  const double root = ::sqrt(disc);
-  return cos_t >= 0 ? g.one_minus_xe2 / (root + g.xe * cos_t) : root - g.xe * cos_t;
-}
-
-// The distances forwards and backwards along one line through the ellipse centre: their
+// The distances from the ellipse centre to the unit circle forwards (along angle theta) and
+// backwards along one line: r_c = (1 - xe^2) / (sqrt(1 - xe^2 sin^2) + xe cos), and their
 // product is 1 - xe^2 (the power of the centre), so one square root and one division give
-// both, the division on the side where the sum root + xe |cos| does not cancel.
+// both, the division on the side where the sum root + xe |cos| does not cancel (xe -> 1).
 struct CircleRadii {
   double forwards, backwards;
 };
@@ -296,10 +289,10 @@ NUSSELT_HOST_DEVICE inline double ellipse_radius(const CapGeometry& g, double si
   return g.ay * (g.abs_sin_beta / m) / ::sqrt((c / m) * (c / m) + (b / m) * (b / m));
 }
 
-// ArC(theta): sector area from the ellipse centre to the circle, angles 0..theta.
+// ArC(theta): sector area from the ellipse centre to the circle, angles 0..theta, given
+// r_c along theta (circle_radii).
 NUSSELT_HOST_DEVICE inline double circle_sector_area(const CapGeometry& g, double sin_t,
-                                                     double cos_t) {
-  const double rc = circle_radius(g, cos_t);
+                                                     double cos_t, double rc) {
   const double sin_psi = rc * sin_t;
   const double psi = arctan2(sin_psi, g.xe + rc * cos_t);
   return circle_sector_area_psi(g, psi, sin_psi);

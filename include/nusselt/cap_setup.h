@@ -118,21 +118,10 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
   g.dxl = ca * sb * sb / cb;
   const LuneSweep at_yl = lune_sweep(g, g.yl);
   g.half_lune = at_yl.area;
-  // The lune's rays end at the angle phi_l of (dxl, yl) (the ellipse+lune's inverse tests
-  // the side of that ray by a cross product, radial_map_inverse): the smaller of phi_l and
-  // pi/2 - phi_l from its own arctan, the larger as the complement (within an ulp of it,
-  // the angle being above pi/4).
-  g.lune_rays_from_top = g.config == Configuration::lune && g.dxl < g.yl; // phi_l > pi/4
-  if (g.config != Configuration::lune) {
-    g.phi_l = g.phi_l_top = 0;
-  } else if (g.lune_rays_from_top) {
-    g.phi_l_top = arctan2(g.dxl, g.yl);
-    g.phi_l = kHalfPi - g.phi_l_top;
-  } else {
-    g.phi_l = arctan2(g.yl, g.dxl);
-    g.phi_l_top = kHalfPi - g.phi_l;
-  }
   if (g.config == Configuration::ellipse_lune) {
+    // no phi_l: the inverse tests the side of the tangency ray by a cross product
+    g.phi_l = g.phi_l_top = 0;
+    g.lune_rays_from_top = false;
     g.psi_l = arctan2(g.yl, g.xl);
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     // as parallel_map.h's lower_band_area at yl, bit for bit
@@ -142,6 +131,17 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
     g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);
     g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
   } else { // the lune: the ellipse below the horizon is not part of the region
+    // its rays end at the angle phi_l of (dxl, yl): the smaller of phi_l and pi/2 - phi_l
+    // from its own arctan, the larger as the complement (within an ulp of it, the angle
+    // being above pi/4)
+    g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
+    if (g.lune_rays_from_top) {
+      g.phi_l_top = arctan2(g.dxl, g.yl);
+      g.phi_l = kHalfPi - g.phi_l_top;
+    } else {
+      g.phi_l = arctan2(g.yl, g.dxl);
+      g.phi_l_top = kHalfPi - g.phi_l;
+    }
     g.half_ellipse = 0;
     g.psi_l = g.parallel_switch = g.radial_switch = g.radial_switch_angle = 0;
     g.radial_switch_rest = 0;

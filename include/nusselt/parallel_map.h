@@ -41,10 +41,15 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
 // f'' = dd: a1 = a0 - h, h = (r / d) / (1 - (r / d) dd / (2 d)); sin and cos of a1 by the
 // addition formulas with 1 - cos h = h^2/2, sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms
 // are below 4e-28 relative), each a correction added to sin a0 or cos a0 (one rounding).
-NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos halley_rotate(SinCos sc, double r, double d, double dd) {
+struct RotatedAngle {
+  double sin, cos;
+};
+
+NUSSELT_HOST_DEVICE NUSSELT_INLINE RotatedAngle halley_rotate(SinCos sc, double r, double d,
+                                                              double dd) {
   const double step = r / d, h = step / (1 - step * dd / (2 * d));
   const double omc = h * h / 2, sh = h - h * omc / 3;
-  return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + (sc.sin * sh - sc.cos * omc), 0};
+  return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + (sc.sin * sh - sc.cos * omc)};
 }
 
 // One Halley step, not a loop: from an error e0, Halley's step leaves K e0^3 with
@@ -61,7 +66,7 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
     const double p0 = band_angle_guess(c);
     const SinCos sc = sin_cos(p0);
     const double s2 = 2 * sc.sin * sc.cos;
-    const SinCos p = halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -4 * s2);
+    const RotatedAngle p = halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -4 * s2);
     return {p.sin, p.cos, 1};
   }
   // g = 2 psi - sin 2 psi = 2 (psi - sin psi) + 2 sin psi (1 - cos psi): two terms >= 0, no
@@ -69,7 +74,7 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
   const double p0 = band_angle_guess_top(c_comp);
   const SinCos sc = sin_cos(p0);
   const double r = 2 * (x_minus_sin(p0, sc.sin) + sc.sin * sc.one_minus_cos) - c_comp;
-  const SinCos p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, 8 * sc.sin * sc.cos);
+  const RotatedAngle p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, 8 * sc.sin * sc.cos);
   return {p.cos, p.sin, 1}; // phi = pi/2 - psi
 }
 

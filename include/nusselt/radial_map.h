@@ -282,8 +282,8 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
   } else if (g.config == Configuration::ellipse_lune) {
     const double r2 = p.dx * p.dx + y * y, rr = ::sqrt(r2);
     const double st = rr > 0 ? y / rr : 0, ct = rr > 0 ? p.dx / rr : 1;
-    const double rc = circle_radius(g, ct);
-    area = circle_sector_area(g, st, ct);
+    const double rc = circle_radii(g, ct).forwards;
+    area = circle_sector_area(g, st, ct, rc);
     s = r2 / (rc * rc);
   } else if (g.config == Configuration::lune) {
     // s = 1 - (r_c^2 - r^2) / (r_c^2 - r_e^2), r_c - r = z^2 / (r + r_b) from the height.
