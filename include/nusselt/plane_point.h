@@ -41,7 +41,10 @@ struct SweepTarget {
 
 NUSSELT_HOST_DEVICE inline SweepTarget sweep_target(const CapGeometry& g, double t) {
   const double u = ::fabs(2 * t - 1);
-  return {u * (g.projected_solid_angle / 2), u, 2 * min_of(t, 1 - t)};
+  // min(t, 1 - t) as one minsd: t and 1 - t are NaN together, so min_of's NaN test (a
+  // branch, which random t mispredicts half the time) has nothing to choose here
+  const double nearer_end = 1 - t < t ? 1 - t : t;
+  return {u * (g.projected_solid_angle / 2), u, 2 * nearer_end};
 }
 
 // The skeleton of both forward maps: the sweep target from t, the configuration switch,
@@ -68,7 +71,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint sweep_map(const CapGeometry& g, double s, 
     break;
   }
   if (iterations) *iterations = it;
-  if (t < 0.5) p.y = -p.y;
+  p.y = negate_if(t < 0.5, p.y);
   return p;
 }
 

@@ -31,6 +31,20 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double max_of(double a, double b) {
 #endif
 }
 
+// -y where c holds, else y: the sign bit flipped by an exclusive or (GCC compiles the
+// conditional negation to a branch, which random sample coordinates mispredict half the time).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double negate_if(bool c, double y) {
+#if defined(__CUDA_ARCH__)
+  return c ? -y : y;
+#else
+  std::uint64_t i;
+  std::memcpy(&i, &y, sizeof i);
+  i ^= std::uint64_t(c) << 63;
+  std::memcpy(&y, &i, sizeof y);
+  return y;
+#endif
+}
+
 // sin(x) for |x| <= pi/4: Taylor series through x^17. The remainder x^19/19! is below
 // 1e-19 relative there, and the correction term x^3 p is at most x/6: the result is within
 // about 0.6 ulp. p(w), w = x^2: its first two terms by Horner's rule (they carry the
