@@ -225,10 +225,13 @@ inline DirectionSample<T> cone_sample(const ConeSetup<T>& c, Vec2<T> u) {
 }
 
 // ---- the projected caps: world-space set-up through the public API ---------------------
+// For the map that samples it, as a renderer knows its strategy when it sets up a light
+// (the parallel map's set-up leaves out the radial map's own arctangents); Map::radial, the
+// default, sets up for any map.
 template <class T>
-inline ProjectedCap<T> cap_setup(const Light<T>& l, const Scene<T>& sc) {
-  return l.sun ? ProjectedCap<T>::distant(l.pos, l.radius, sc.n)
-               : ProjectedCap<T>::sphere(l.pos, l.radius, sc.p, sc.n);
+inline ProjectedCap<T> cap_setup(const Light<T>& l, const Scene<T>& sc, Map map = Map::radial) {
+  return l.sun ? ProjectedCap<T>::distant(l.pos, l.radius, sc.n, map)
+               : ProjectedCap<T>::sphere(l.pos, l.radius, sc.p, sc.n, map);
 }
 
 // One renderer iteration: set-up for configuration l, one sample to a world direction.
@@ -237,8 +240,8 @@ template <Strategy S, class T>
 inline DirectionSample<T> sample_once(const Light<T>& l, const Scene<T>& sc, Vec2<T> u,
                                       int* iterations = nullptr) {
   if (S == Strategy::cone) return cone_sample(cone_setup(l, sc), u);
-  return cap_setup(l, sc).sample(S == Strategy::parallel ? Map::parallel : Map::radial, u,
-                                 iterations);
+  constexpr Map map = S == Strategy::parallel ? Map::parallel : Map::radial;
+  return cap_setup(l, sc, map).sample(map, u, iterations);
 }
 
 } // namespace bench

@@ -3,7 +3,9 @@
 // to a world-space direction with its pdf).
 //
 //   Sample/<strategy>/<class>/<type>  set-up + one sample (the figure of merit)
-//   Setup/<cone|projected>/<class>/<type>  set-up only
+//   Sample/... sets up for the map that samples (a renderer knows its strategy)
+//   Setup/<cone|projected|parallel>/<class>/<type>  set-up only: projected = for any map,
+//                                     parallel = for the parallel map (no radial fields)
 //   Map/<strategy>/<class>/<type>     one sample from a pre-built set-up (sampling only)
 //   Baseline/cone_projectedcap/<class>/<type>  ProjectedCap::sample(Map::cone): the core's
 //                                     own cone path, which pays for the projected set-up
@@ -76,12 +78,13 @@ void bm_setup_cone(benchmark::State& state, Class c) {
 }
 
 template <class T>
-void bm_setup_projected(benchmark::State& state, Class c) {
+void bm_setup_projected(benchmark::State& state, Class c, bool any_map) {
   const std::vector<Light<T>>& table = lights<T>(c);
   const Scene<T> sc;
   size_t i = 0;
   for (auto _ : state) {
-    const ProjectedCap<T> cap = cap_setup(table[i], sc);
+    const ProjectedCap<T> cap =
+        any_map ? cap_setup(table[i], sc) : cap_setup(table[i], sc, Map::parallel);
     benchmark::DoNotOptimize(cap);
     if (++i == table.size()) i = 0;
   }
@@ -105,8 +108,8 @@ void bm_map(benchmark::State& state, Class c) {
     }
   } else {
     std::vector<ProjectedCap<T>> caps;
-    for (const Light<T>& l : table) caps.push_back(cap_setup(l, sc));
     const Map m = S == Strategy::parallel ? Map::parallel : Map::radial;
+    for (const Light<T>& l : table) caps.push_back(cap_setup(l, sc, m));
     for (auto _ : state) {
       consume(caps[i].sample(m, u[j]));
       if (++i == caps.size()) i = 0;
@@ -123,7 +126,7 @@ void bm_cone_projectedcap(benchmark::State& state, Class c) {
   const Scene<T> sc;
   size_t i = 0, j = 0;
   for (auto _ : state) {
-    consume(cap_setup(table[i], sc).sample(Map::cone, u[j]));
+    consume(cap_setup(table[i], sc, Map::cone).sample(Map::cone, u[j]));
     if (++i == table.size()) i = 0;
     if (++j == u.size()) j = 0;
   }
@@ -146,7 +149,9 @@ void register_type() {
     const std::string cls = class_name(c);
     benchmark::RegisterBenchmark(("Setup/cone/" + cls + "/" + type).c_str(), bm_setup_cone<T>, c);
     benchmark::RegisterBenchmark(("Setup/projected/" + cls + "/" + type).c_str(),
-                                 bm_setup_projected<T>, c);
+                                 bm_setup_projected<T>, c, true);
+    benchmark::RegisterBenchmark(("Setup/parallel/" + cls + "/" + type).c_str(),
+                                 bm_setup_projected<T>, c, false);
   }
   for (Class c : kClasses) {
     const std::string cls = class_name(c);

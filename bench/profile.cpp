@@ -26,47 +26,54 @@ namespace {
 using namespace nusselt;
 using namespace nusselt::bench;
 
-template <class T>
-int run(Strategy s, Class c, long n) {
-  const std::vector<Light<T>> table = light_table<T>(c);
-  const std::vector<Vec2<T>> u = u_table<T>();
+// The instrumented loop, one instantiation per (strategy, type) like nusselt_bench's
+// bm_sample, so that GCC inlines the kernel into it as it does there (a switch over the
+// strategies in one loop, or a second loop beside it, moved its inlining decisions).
+template <Strategy S, class T>
+NUSSELT_NOINLINE double timed_loop(const std::vector<Light<T>>& table,
+                                   const std::vector<Vec2<T>>& u, long n) {
   const Scene<T> sc;
   double sink = 0;
   size_t i = 0, j = 0;
   CALLGRIND_START_INSTRUMENTATION;
   for (long k = 0; k < n; ++k) {
-    DirectionSample<T> d;
-    switch (s) {
-    case Strategy::cone:
-      d = sample_once<Strategy::cone>(table[i], sc, u[j]);
-      break;
-    case Strategy::parallel:
-      d = sample_once<Strategy::parallel>(table[i], sc, u[j]);
-      break;
-    case Strategy::radial:
-      d = sample_once<Strategy::radial>(table[i], sc, u[j]);
-      break;
-    }
+    const DirectionSample<T> d = sample_once<S>(table[i], sc, u[j]);
     sink += double(d.direction.x) + double(d.pdf);
     if (++i == table.size()) i = 0;
     if (++j == u.size()) j = 0;
   }
   CALLGRIND_STOP_INSTRUMENTATION;
-  // Mean Newton iterations of the same workload (outside the instrumented region).
+  return sink;
+}
+
+// Mean Newton iterations of the same workload (not instrumented).
+template <class T>
+NUSSELT_NOINLINE double mean_iterations(const std::vector<Light<T>>& table,
+                                        const std::vector<Vec2<T>>& u, Strategy s, long n) {
+  if (s == Strategy::cone) return 0;
+  const Scene<T> sc;
   long total = 0;
-  i = j = 0;
+  size_t i = 0, j = 0;
   for (long k = 0; k < n; ++k) {
     int it = 0;
-    if (s != Strategy::cone) {
-      cap_setup(table[i], sc).sample(strategy_map(s), u[j], &it);
-    }
+    cap_setup(table[i], sc, strategy_map(s)).sample(strategy_map(s), u[j], &it);
     total += it;
     if (++i == table.size()) i = 0;
     if (++j == u.size()) j = 0;
   }
+  return double(total) / double(n);
+}
+
+template <class T>
+int run(Strategy s, Class c, long n) {
+  const std::vector<Light<T>> table = light_table<T>(c);
+  const std::vector<Vec2<T>> u = u_table<T>();
+  const double sink = s == Strategy::cone       ? timed_loop<Strategy::cone>(table, u, n)
+                      : s == Strategy::parallel ? timed_loop<Strategy::parallel>(table, u, n)
+                                                : timed_loop<Strategy::radial>(table, u, n);
   std::printf("%s/%s/%s: %ld samples, checksum %.17g, mean Newton iterations %.4f\n",
               strategy_name(s), class_name(c), sizeof(T) == 4 ? "float" : "double", n, sink,
-              double(total) / double(n));
+              mean_iterations(table, u, s, n));
   return 0;
 }
 
@@ -115,8 +122,8 @@ void sweep(int g) {
       const std::vector<Angles> angles = angle_table(c);
       const std::vector<Light<T>> lights = light_table<T>(c);
       for (size_t k = 0; k < angles.size(); ++k) {
-        const ProjectedCap<T> lc = ProjectedCap<T>::local(T(angles[k].alpha), T(angles[k].beta));
-        const ProjectedCap<T> wc = cap_setup(lights[k], sc);
+        const ProjectedCap<T> lc = ProjectedCap<T>::local(T(angles[k].alpha), T(angles[k].beta), m);
+        const ProjectedCap<T> wc = cap_setup(lights[k], sc, m);
         for (const Vec2<T>& u : us) {
           int it = 0;
           const bool end = u.y == T(0) || u.y == T(0.5) || u.y == T(1);

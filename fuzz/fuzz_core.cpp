@@ -80,13 +80,14 @@ T unit(T v) {
 
 template <class T>
 void run(Reader& r, int kind, Map map) {
-  ProjectedCap<T> cap;
+  ProjectedCap<T> cap, lean; // lean: set up for the parallel map (no radial fields)
   ProjectedCap<double> twin;
   Reference ref;
   bool expect_valid = true;
   if (kind == 0) {
     const T alpha = r.get<T>(), beta = r.get<T>();
     cap = ProjectedCap<T>::local(alpha, beta);
+    lean = ProjectedCap<T>::local(alpha, beta, Map::parallel);
     twin = ProjectedCap<double>::local(double(alpha), double(beta));
     ref = local_reference(alpha, beta);
     // the documented range, with its 1e-7 allowance for pi/2 rounded to T (float's nearest
@@ -99,6 +100,7 @@ void run(Reader& r, int kind, Map map) {
     const T rad = r.get<T>();
     const Vec3<T> p = r.vec<T>(), n = r.vec<T>();
     cap = ProjectedCap<T>::sphere(c, rad, p, n);
+    lean = ProjectedCap<T>::sphere(c, rad, p, n, Map::parallel);
     twin = ProjectedCap<double>::sphere(vec_cast<double>(c), double(rad), vec_cast<double>(p),
                                         vec_cast<double>(n));
     if (!cap.valid()) return;
@@ -109,6 +111,7 @@ void run(Reader& r, int kind, Map map) {
     const T a = r.get<T>();
     const Vec3<T> n = r.vec<T>();
     cap = ProjectedCap<T>::distant(d, a, n);
+    lean = ProjectedCap<T>::distant(d, a, n, Map::parallel);
     twin = ProjectedCap<double>::distant(vec_cast<double>(d), double(a), vec_cast<double>(n));
     if (!cap.valid()) return;
     ref = distant_reference(d, a, n);
@@ -117,6 +120,12 @@ void run(Reader& r, int kind, Map map) {
   }
   const Vec2<T> u{unit(r.get<T>()), unit(r.get<T>())};
   if (kind == 0 && cap.valid() != expect_valid) fail("local(): validity", map_name(map), 0);
+  // the set-up for one map samples and inverts as the set-up for any, bit for bit
+  const DirectionSample<T> a = cap.sample(map, u), b = lean.sample(map, u);
+  const Vec2<T> ia = cap.invert(map, a.direction), ib = lean.invert(map, a.direction);
+  if (std::memcmp(&a, &b, sizeof a) != 0 || std::memcmp(&ia, &ib, sizeof ia) != 0 ||
+      lean.configuration() != cap.configuration() || lean.status() != cap.status())
+    fail("set-up for the parallel map differs", map_name(map), 0);
   if (!cap.valid() || cap.empty()) {
     const DirectionSample<T> d = cap.sample(map, u);
     if (d.pdf != 0 || !is_finite(vec_cast<double>(d.direction)))

@@ -47,17 +47,18 @@ std::vector<int> widths(const std::vector<Arg>& a) {
   return w;
 }
 
+// The set-up for the map that will use it (Map::cone: F alone).
 template <class T>
-ProjectedCap<T> build_cap(Kind k, const double* v) {
+ProjectedCap<T> build_cap(Kind k, const double* v, Map map) {
   switch (k) {
   case Kind::local:
-    return ProjectedCap<T>::local(T(v[0]), T(v[1]));
+    return ProjectedCap<T>::local(T(v[0]), T(v[1]), map);
   case Kind::sphere:
     return ProjectedCap<T>::sphere({T(v[0]), T(v[1]), T(v[2])}, T(v[3]),
-                                   {T(v[4]), T(v[5]), T(v[6])}, {T(v[7]), T(v[8]), T(v[9])});
+                                   {T(v[4]), T(v[5]), T(v[6])}, {T(v[7]), T(v[8]), T(v[9])}, map);
   case Kind::sun:
     return ProjectedCap<T>::distant({T(v[0]), T(v[1]), T(v[2])}, T(v[3]),
-                                    {T(v[4]), T(v[5]), T(v[6])});
+                                    {T(v[4]), T(v[5]), T(v[6])}, map);
   }
   return ProjectedCap<T>{};
 }
@@ -80,7 +81,7 @@ py::tuple sample_impl(Kind kind, const std::vector<py::object>& objs, Map map) {
   {
     py::gil_scoped_release nogil;
     f = loop<T>(
-        p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        p, nk, widths(args), [kind, map](const double* v) { return build_cap<T>(kind, v, map); },
         [&](const ProjectedCap<T>& cap, size_t i) {
           const double* u = p.at(ku, i);
           const DirectionSample<T> s = cap.sample(map, {T(u[0]), T(u[1])});
@@ -108,7 +109,7 @@ py::array pdf_impl(Kind kind, const std::vector<py::object>& objs, Map map, bool
   {
     py::gil_scoped_release nogil;
     f = loop<T>(
-        p, nk, widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        p, nk, widths(args), [kind, map](const double* v) { return build_cap<T>(kind, v, map); },
         [&](const ProjectedCap<T>& cap, size_t i) {
           const double* w = p.at(kw, i);
           const Vec3<T> dir{T(w[0]), T(w[1]), T(w[2])};
@@ -135,7 +136,8 @@ py::array psa_impl(Kind kind, const std::vector<py::object>& objs) {
   {
     py::gil_scoped_release nogil;
     f = loop<T>(
-        p, args.size(), widths(args), [kind](const double* v) { return build_cap<T>(kind, v); },
+        p, args.size(), widths(args),
+        [kind](const double* v) { return build_cap<T>(kind, v, Map::cone); },
         [&](const ProjectedCap<T>& cap, size_t i) { o[i] = cap.projected_solid_angle(); });
   }
   raise_failure(f, "invalid light");

@@ -134,14 +134,15 @@ TEST(Geometry, ClassifiesConfigurations) {
 // CapGeometry has no default initialisers (a set-up writes each field once): every set-up
 // must write every field. Built twice, into storage filled with 0x00 and with 0xff bytes,
 // the two results agree byte for byte (the doubles, which come first without padding) and
-// field for field (the two one-byte fields last) only if nothing was left unwritten.
+// field for field (the three one-byte fields last) only if nothing was left unwritten.
 template <class Build>
 void expect_every_field_written(const Build& build, const char* what) {
-  static_assert(offsetof(CapGeometry, lune_rays_from_top) % sizeof(double) == 0 &&
-                    offsetof(CapGeometry, config) ==
-                        offsetof(CapGeometry, lune_rays_from_top) + 1 &&
-                    sizeof(CapGeometry) <= offsetof(CapGeometry, lune_rays_from_top) + 8,
-                "CapGeometry: doubles first, then the bool and the configuration (test layout)");
+  static_assert(
+      offsetof(CapGeometry, lune_rays_from_top) % sizeof(double) == 0 &&
+          offsetof(CapGeometry, config) == offsetof(CapGeometry, lune_rays_from_top) + 1 &&
+          offsetof(CapGeometry, radial_left_out) == offsetof(CapGeometry, lune_rays_from_top) + 2 &&
+          sizeof(CapGeometry) <= offsetof(CapGeometry, lune_rays_from_top) + 8,
+      "CapGeometry: doubles first, then the two bools and the configuration (layout)");
   alignas(CapGeometry) unsigned char zeros[sizeof(CapGeometry)], ones[sizeof(CapGeometry)];
   std::memset(zeros, 0x00, sizeof zeros);
   std::memset(ones, 0xff, sizeof ones);
@@ -152,6 +153,7 @@ void expect_every_field_written(const Build& build, const char* what) {
   EXPECT_EQ(std::memcmp(zeros, ones, offsetof(CapGeometry, lune_rays_from_top)), 0) << what;
   EXPECT_EQ(a->lune_rays_from_top, b->lune_rays_from_top) << what;
   EXPECT_EQ(a->config, b->config) << what;
+  EXPECT_EQ(a->radial_left_out, b->radial_left_out) << what;
   EXPECT_EQ(configuration_name(a->config), std::string(what)) << what;
 }
 
@@ -169,12 +171,19 @@ TEST(Geometry, EverySetUpWritesEveryField) {
     // the world-space set-ups' form: sines and cosines, half-angle sines computed inside
     const double sa = std::sin(c.alpha), ca = std::cos(c.alpha);
     const double sb = std::sin(c.beta), cb = std::cos(c.beta);
-    expect_every_field_written(
-        [&](CapGeometry& g) {
-          detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),
-                                     nullptr);
-        },
-        c.config);
+    for (bool radial : {true, false}) { // with and without the radial map's own fields
+      expect_every_field_written(
+          [&](CapGeometry& g) {
+            detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),
+                                       nullptr, radial);
+          },
+          c.config);
+      expect_every_field_written(
+          [&](CapGeometry& g) {
+            ASSERT_EQ(detail::set_up_local(g, c.alpha, c.beta, radial), Status::ok);
+          },
+          c.config);
+    }
   }
   expect_every_field_written([](CapGeometry& g) { detail::set_up_inside(g); }, "inside");
   // the invalid geometry is all zeros, and so is a default ProjectedCap's

@@ -1,7 +1,10 @@
 // World-space set-up: spheres and distant lights seen from arbitrary points and normals give
 // the local (alpha, beta) of the geometry, an orthonormal frame, and directions that hit the
 // light; bad input is refused with a Status naming the problem.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <initializer_list>
 #include <vector>
 
@@ -85,8 +88,89 @@ TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
   }
 }
 
+// Bitwise equality of two results (NaN-safe: the bits, not ==).
+template <class X>
+bool same_bits(const X& a, const X& b) {
+  return std::memcmp(&a, &b, sizeof(X)) == 0;
+}
+
+// A set-up for one map (Map::parallel or Map::cone: the radial map's own fields left out)
+// is the set-up for any map, but for those fields: every map samples, inverts and weighs
+// its caps bit for bit alike, the radial map completing the fields for each call. Sphere,
+// sun and local set-ups over every configuration, sun-sized and near-hemisphere caps, the
+// inside of a sphere and invisible caps.
+template <class T>
+void expect_map_set_up_matches(const ProjectedCap<T>& any, const ProjectedCap<T>& one,
+                               Map set_up_for, int* partial) {
+  const CapGeometry &a = any.geometry(), &o = one.geometry();
+  ASSERT_EQ(a.config, o.config);
+  ASSERT_TRUE(same_bits(any.frame(), one.frame()));
+  const bool has_radial_fields =
+      a.config == Configuration::ellipse_lune || a.config == Configuration::lune;
+  *partial += has_radial_fields;
+  EXPECT_FALSE(a.radial_left_out);
+  EXPECT_EQ(o.radial_left_out, has_radial_fields && set_up_for != Map::radial);
+  // the shared fields, bit for bit (the doubles up to phi_l, and half_lune, parallel_switch)
+  EXPECT_EQ(std::memcmp(&a, &o, offsetof(CapGeometry, phi_l)), 0);
+  EXPECT_TRUE(same_bits(a.half_lune, o.half_lune));
+  EXPECT_TRUE(same_bits(a.parallel_switch, o.parallel_switch));
+  if (o.radial_left_out) {
+    CapGeometry c = o;
+    detail::set_radial_fields(c);
+    EXPECT_EQ(std::memcmp(&a, &c, offsetof(CapGeometry, lune_rays_from_top)), 0);
+    EXPECT_EQ(a.lune_rays_from_top, c.lune_rays_from_top);
+    EXPECT_EQ(c.radial_left_out, false);
+  }
+  nusselt::Pcg32 rng(11);
+  for (int k = 0; k < 24; ++k) {
+    const Vec2<T> u{T(rng.next_double()), T(k % 3 == 0 ? 0.5 : rng.next_double())};
+    for (Map m : kMaps) {
+      const DirectionSample<T> sa = any.sample(m, u), so = one.sample(m, u);
+      ASSERT_TRUE(same_bits(sa.direction, so.direction)) << map_name(m);
+      ASSERT_TRUE(same_bits(sa.pdf, so.pdf)) << map_name(m);
+      for (Map inv : kMaps) {
+        ASSERT_TRUE(same_bits(any.invert(inv, sa.direction), one.invert(inv, sa.direction)))
+            << map_name(m) << " inverted by " << map_name(inv);
+        ASSERT_TRUE(same_bits(any.pdf(inv, sa.direction), one.pdf(inv, sa.direction)));
+      }
+    }
+  }
+}
+
+TYPED_TEST_P(WorldTyped, SetUpForOneMapSamplesAsTheSetUpForAny) {
+  using T = TypeParam;
+  nusselt::Pcg32 rng(2018);
+  int partial = 0;
+  for (double alpha : {0.00465, 0.3, 1.0, 1.5, 1.5707}) {
+    for (double f : {-1.2, -0.999, -0.5, -0.01, 0.0, 0.01, 0.5, 0.999, 1.0, 1.5}) {
+      const double beta = std::max(-kHalfPi, std::min(kHalfPi, f * alpha));
+      const V n = random_unit(rng), t1 = detail::any_orthonormal(n), t2 = cross(n, t1);
+      const double phi = 2 * kPi * rng.next_double();
+      const V dir = std::cos(beta) * (std::cos(phi) * t1 + std::sin(phi) * t2) + std::sin(beta) * n;
+      const V p{0.25, -0.5, 1.0};
+      const double r = 0.5 + rng.next_double(), d = r / std::sin(alpha);
+      const Vec3<T> ct = vec_cast<T>(p + d * dir), pt = vec_cast<T>(p), nt = vec_cast<T>(n);
+      for (Map m : {Map::parallel, Map::cone, Map::radial}) {
+        SCOPED_TRACE(::testing::Message()
+                     << "alpha " << alpha << " beta " << beta << " for " << map_name(m));
+        expect_map_set_up_matches(ProjectedCap<T>::sphere(ct, T(r), pt, nt),
+                                  ProjectedCap<T>::sphere(ct, T(r), pt, nt, m), m, &partial);
+        expect_map_set_up_matches(ProjectedCap<T>::distant(vec_cast<T>(dir), T(alpha), nt),
+                                  ProjectedCap<T>::distant(vec_cast<T>(dir), T(alpha), nt, m), m,
+                                  &partial);
+        expect_map_set_up_matches(ProjectedCap<T>::local(T(alpha), T(beta)),
+                                  ProjectedCap<T>::local(T(alpha), T(beta), m), m, &partial);
+        // inside the sphere: the hemisphere, nothing of the radial map's own
+        expect_map_set_up_matches(ProjectedCap<T>::sphere(pt, T(r), pt, nt),
+                                  ProjectedCap<T>::sphere(pt, T(r), pt, nt, m), m, &partial);
+      }
+    }
+  }
+  EXPECT_GT(partial, 150); // ellipse+lune and lune cases were among them
+}
+
 REGISTER_TYPED_TEST_SUITE_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon,
-                            DistantLightMatchesLocal);
+                            DistantLightMatchesLocal, SetUpForOneMapSamplesAsTheSetUpForAny);
 using Types = ::testing::Types<float, double>;
 INSTANTIATE_TYPED_TEST_SUITE_P(FloatDouble, WorldTyped, Types);
 

@@ -76,7 +76,7 @@ NUSSELT_HOST_DEVICE inline const char* status_message(Status s) {
 // the invalid geometry (every field zero), and build_cap_geometry writes every field of a
 // default-initialised one (a zero fill of its 256 bytes first cost ~10 % of a fully visible
 // set-up and sample; tests/test_geometry.cpp checks that no field is left unwritten). The
-// doubles come first and the two one-byte fields last, with no padding between doubles.
+// doubles come first and the three one-byte fields last, with no padding between doubles.
 struct CapGeometry {
   // the angles (every configuration)
   double sin_alpha, cos_alpha, sin_beta, cos_beta, abs_sin_beta;
@@ -98,16 +98,21 @@ struct CapGeometry {
   double xl, yl;              // tangency point of ellipse and unit circle
   double ay2_minus_yl2;       // ay^2 - yl^2 = (sin(beta) cos(alpha) / cos(beta))^2
   double dxl;                 // xl - xe = cos(alpha) sin^2(beta) / cos(beta)
-  double phi_l;               // lune: its polar angle about the ellipse centre
-  double phi_l_top;           // lune: pi/2 - phi_l = atan2(dxl, yl), exact when small
-  double psi_l;               // ellipse+lune: its polar angle about the origin
+  double phi_l;               // lune: its polar angle about the ellipse centre (radial)
+  double phi_l_top;           // lune: pi/2 - phi_l = atan2(dxl, yl), exact when small (radial)
+  double psi_l;               // ellipse+lune: its polar angle about the origin (radial)
   double half_lune;           // L: half the lune area
   double parallel_switch;     // ellipse+lune: area of the band 0 <= y <= yl (upper half)
   double radial_switch;       // ellipse+lune: sector area up to the ray through (xl, yl)
   double radial_switch_angle; // ellipse+lune: scaled ellipse angle theta'_l of (xl, yl)
   double radial_switch_rest;  // ellipse+lune: (pi - theta'_l) ax ay / 2 beyond it
-  bool lune_rays_from_top;    // lune: rays named by their angle from the vertical
+  bool lune_rays_from_top;    // lune: rays named by their angle from the vertical (radial)
   Configuration config;
+  // The radial map's own fields (those marked (radial) and the radial_switch ones, which
+  // only a partial configuration has: two arctangents of an ellipse+lune set-up, one of a
+  // lune's) were left out, zero: a set-up for the parallel map or the cone alone. The
+  // radial map then computes them for each call (cap_setup.h, set_radial_fields).
+  bool radial_left_out;
 
   NUSSELT_HOST_DEVICE bool visible() const {
     return config != Configuration::invalid && config != Configuration::invisible;

@@ -45,21 +45,33 @@ NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca
 // cb >= 0) and sin(alpha - |beta|), whose sign decides the configuration (one consistent
 // description). ad gives the half-angle sines; null: from the sines and cosines, and only
 // where the configuration uses them. A fully visible cap needs no transcendental function;
-// the partial configurations compute their tangency point and areas here, once.
-NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp);
+// the partial configurations compute their tangency point and areas here, once, and the
+// radial map's own fields only where `radial` asks for them (CapGeometry::radial_left_out).
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
+                                                       bool radial);
+
+// The radial map's own fields, zero; left_out: whether the configuration has some (the
+// radial map computes them where they were left out).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_radial_fields(CapGeometry& g, bool left_out) {
+  g.phi_l = g.phi_l_top = g.psi_l = 0;
+  g.radial_switch = g.radial_switch_angle = g.radial_switch_rest = 0;
+  g.lune_rays_from_top = false;
+  g.radial_left_out = left_out;
+}
 
 // The fields of partial visibility, zero (a fully visible or invisible cap).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
   g.kappa = g.ay2_minus_ax = g.xl = g.yl = g.ay2_minus_yl2 = g.dxl = 0;
-  g.phi_l = g.phi_l_top = g.psi_l = g.half_lune = 0;
-  g.parallel_switch = g.radial_switch = g.radial_switch_angle = g.radial_switch_rest = 0;
-  g.lune_rays_from_top = false;
+  g.half_lune = g.parallel_switch = 0;
+  clear_radial_fields(g, false);
 }
 
-// Writes every field of g (which may be default-initialised: see CapGeometry).
+// Writes every field of g (which may be default-initialised: see CapGeometry). radial:
+// with the radial map's own fields (false: a set-up for the parallel map or the cone).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
                                                            double sb, double cb, double sin_d,
-                                                           const AngleDifference* ad) {
+                                                           const AngleDifference* ad,
+                                                           bool radial = true) {
   g.sin_alpha = sa;
   g.cos_alpha = ca;
   g.sin_beta = sb;
@@ -97,12 +109,39 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
   }
   g.cos_alpha_minus_cos_beta = 0;
   const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
-  build_partial_geometry(g, a.h, a.hp);
+  build_partial_geometry(g, a.h, a.hp, radial);
+}
+
+// The radial map's own fields of a partial configuration, from the shared ones: the angles
+// of the rays that bound its sectors. Ellipse+lune: the tangency ray's polar angle psi_l
+// about the origin, the circle sector's area up to it, and its scaled ellipse angle
+// theta'_l with the ellipse sector's area beyond it. Lune: the cusp ray's angle phi_l about
+// the ellipse centre; the smaller of phi_l and pi/2 - phi_l from its own arctan, the larger
+// as the complement (within an ulp of it, the angle being above pi/4).
+NUSSELT_HOST_DEVICE inline void set_radial_fields(CapGeometry& g) {
+  clear_radial_fields(g, false);
+  if (g.config == Configuration::ellipse_lune) {
+    g.psi_l = arctan2(g.yl, g.xl);
+    g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
+    // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
+    g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);
+    g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
+  } else if (g.config == Configuration::lune) {
+    g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
+    if (g.lune_rays_from_top) {
+      g.phi_l_top = arctan2(g.dxl, g.yl);
+      g.phi_l = kHalfPi - g.phi_l_top;
+    } else {
+      g.phi_l = arctan2(g.yl, g.dxl);
+      g.phi_l_top = kHalfPi - g.phi_l;
+    }
+  }
 }
 
 // Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the
 // fully visible set-up stays small enough to inline.
-NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp) {
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
+                                                       bool radial) {
   const double sa = g.sin_alpha, ca = g.cos_alpha, sb = g.sin_beta, cb = g.cos_beta;
   const double sin_d = g.sin_alpha_minus_abs_beta;
   g.config = sb >= 0 ? Configuration::ellipse_lune : Configuration::lune;
@@ -119,34 +158,17 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
   const LuneSweep at_yl = lune_sweep(g, g.yl);
   g.half_lune = at_yl.area;
   if (g.config == Configuration::ellipse_lune) {
-    // no phi_l: the inverse tests the side of the tangency ray by a cross product
-    g.phi_l = g.phi_l_top = 0;
-    g.lune_rays_from_top = false;
-    g.psi_l = arctan2(g.yl, g.xl);
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     // as parallel_map.h's lower_band_area at yl, bit for bit
     g.parallel_switch = g.half_lune + 2 * ellipse_sweep_area(g, at_yl);
-    g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
-    // tan(theta'_l) = (yl / ay) / (dxl / ax), dxl / ax = xl |sin b| / sin a: no division by ax
-    g.radial_switch_angle = arctan2(g.yl, g.xl * g.abs_sin_beta);
-    g.radial_switch_rest = (kPi - g.radial_switch_angle) * (g.ax * g.ay / 2);
   } else { // the lune: the ellipse below the horizon is not part of the region
-    // its rays end at the angle phi_l of (dxl, yl): the smaller of phi_l and pi/2 - phi_l
-    // from its own arctan, the larger as the complement (within an ulp of it, the angle
-    // being above pi/4)
-    g.lune_rays_from_top = g.dxl < g.yl; // phi_l > pi/4 (radial_map.h, lune_ray_at)
-    if (g.lune_rays_from_top) {
-      g.phi_l_top = arctan2(g.dxl, g.yl);
-      g.phi_l = kHalfPi - g.phi_l_top;
-    } else {
-      g.phi_l = arctan2(g.yl, g.dxl);
-      g.phi_l_top = kHalfPi - g.phi_l;
-    }
-    g.half_ellipse = 0;
-    g.psi_l = g.parallel_switch = g.radial_switch = g.radial_switch_angle = 0;
-    g.radial_switch_rest = 0;
+    g.half_ellipse = g.parallel_switch = 0;
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
+  if (radial)
+    set_radial_fields(g);
+  else
+    clear_radial_fields(g, true);
 }
 
 // Checks the angles: finite, alpha in [0, pi/2], beta in [-pi/2, pi/2]. float(pi/2) lies
@@ -163,12 +185,13 @@ NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
 
 // Local-frame set-up into g (may be default-initialised: on success every field is written;
 // a refusal writes nothing): exact angles give the differences.
-NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta) {
+NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta,
+                                               bool radial = true) {
   const Status st = check_angles(&alpha, &beta);
   if (st != Status::ok) return st;
   const SinCos a = sin_cos(alpha), b = sin_cos(beta);
   const AngleDifference ad = angle_difference(alpha, beta);
-  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad);
+  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad, radial);
   return st;
 }
 

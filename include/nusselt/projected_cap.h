@@ -72,10 +72,17 @@ public:
   // An invalid cap (Configuration::invalid): sample() returns world +z with pdf 0.
   NUSSELT_HOST_DEVICE ProjectedCap() : geo_{} {}
 
+  // Every set-up takes the map that will sample the cap. Map::parallel and Map::cone leave
+  // out what only the radial map reads (two arctangents of an ellipse+lune set-up, one of a
+  // lune's: CapGeometry::radial_left_out); the default, Map::radial, sets up everything.
+  // Any map samples and inverts any of them, bit for bit alike: on a cap set up for another
+  // map the radial map computes its fields for each call.
+
   // Local frame: alpha = half-angle, beta = elevation of the cap centre, in radians.
-  NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta) {
+  NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta, Map map = Map::radial) {
+    const bool radial = map == Map::radial;
     ProjectedCap c(Unset{});
-    c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta));
+    c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta), radial);
     if (c.status_ != Status::ok) c.geo_ = CapGeometry{};
     c.check_representable();
     return c;
@@ -84,7 +91,9 @@ public:
   // A sphere light (centre, radius) seen from point p with unit normal n. A point inside
   // or on the sphere gets Configuration::inside: cosine-weighted hemisphere sampling.
   // Built from the vectors: sin(alpha) = r/d, cos(alpha) = sqrt((d - r)(d + r))/d, no angle.
-  NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n) {
+  NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n,
+                                                 Map map = Map::radial) {
+    const bool radial = map == Map::radial;
     ProjectedCap c(Unset{}); // one object, returned on every path (no copy of the geometry)
     const Vec3<double> nd = vec_cast<double>(n), cd = vec_cast<double>(center);
     const Vec3<double> pd = vec_cast<double>(p), v = cd - pd;
@@ -95,15 +104,17 @@ public:
     if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(v, v)) &&
         r > 0 && r <= kMaxDouble) {
       c.frame_.z = detail::normalized(nd);
-      c.set_sphere(v, cd, pd, r);
+      c.set_sphere(v, cd, pd, r, radial);
     } else {
-      c.set_sphere_checked(nd, cd, pd, r);
+      c.set_sphere_checked(nd, cd, pd, r, radial);
     }
     return c;
   }
 
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
-  NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n) {
+  NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n,
+                                                  Map map = Map::radial) {
+    const bool radial = map == Map::radial;
     ProjectedCap c(Unset{});
     const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
     const double a = double(angular_radius);
@@ -111,9 +122,9 @@ public:
     if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(dd, dd)) &&
         a > 0 && a <= kHalfPi) {
       c.frame_.z = detail::normalized(nd);
-      c.set_distant(detail::normalized(dd), a);
+      c.set_distant(detail::normalized(dd), a, radial);
     } else {
-      c.set_distant_checked(nd, dd, a);
+      c.set_distant_checked(nd, dd, a, radial);
     }
     return c;
   }
@@ -220,19 +231,19 @@ private:
   // The set-ups' checked paths, for input the single test of the common case did not pass:
   // every check in order, so that each refusal names its first problem.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_checked(Vec3<double> nd, Vec3<double> cd,
-                                                           Vec3<double> pd, double r) {
+                                                           Vec3<double> pd, double r, bool radial) {
     const bool normal_ok = set_normal(nd);
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
       fail(Status::not_finite);
     } else if (!(r > 0)) {
       fail(Status::nonpositive_radius);
     } else if (normal_ok) {
-      set_sphere(cd - pd, cd, pd, r);
+      set_sphere(cd - pd, cd, pd, r, radial);
     }
   }
 
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
-                                                            double a) {
+                                                            double a, bool radial) {
     const bool normal_ok = set_normal(nd);
     const Vec3<double> ud = detail::normalized(dd);
     if (!is_finite(dd) || !is_finite(a)) {
@@ -244,18 +255,19 @@ private:
     } else if (!(dot(ud, ud) > 0.25)) {
       fail(Status::degenerate_direction);
     } else if (normal_ok) {
-      set_distant(ud, a);
+      set_distant(ud, a, radial);
     }
   }
 
   // A distant light in unit direction u, angular radius a in (0, pi/2].
-  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a) {
+  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, bool radial) {
     const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
-    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos);
+    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, radial);
   }
 
   // Sphere of radius r at offset v = c - p (finite inputs, r > 0).
-  NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r) {
+  NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r,
+                                      bool radial) {
     double d2 = dot(v, v), rs = r;
     if (!detail::comfortable_length2(d2)) {
       // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
@@ -275,7 +287,7 @@ private:
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
     const double inv = 1 / d, dd = (d - rs) * (d + rs);
-    set_direction(v, inv, rs * inv, ::sqrt(dd) * inv, dd * (inv * inv));
+    set_direction(v, inv, rs * inv, ::sqrt(dd) * inv, dd * (inv * inv), radial);
   }
 
   // The cap centre in direction c = inv v (|c| = 1 to rounding): builds x, y and the local
@@ -286,7 +298,7 @@ private:
   // before the square root that gives ca (the unit-circle corrections below are computed
   // beside the square roots, not after them: they are on the path to every sample).
   NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca,
-                                         double ca2) {
+                                         double ca2, bool radial) {
     // cos(beta) |v| is the length of the tangential part of v, |v x n|, and x its direction,
     // n x (v x n) (subtracting (v.n) n from v would leave rounding noise along n; n x m is
     // orthogonal to n to an ulp whatever the noise in m). Both come from n and v alone, so
@@ -326,7 +338,7 @@ private:
     const double na = detail::inverse_length(sa * sa + ca2);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
-                               nullptr);
+                               nullptr, radial);
     check_representable();
   }
 

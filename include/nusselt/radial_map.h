@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 
+#include "cap_setup.h"
 #include "plane_point.h"
 
 namespace nusselt {
@@ -236,37 +237,53 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
   return {rad * l.cos_t, rad * l.sin_t, ray_height2(rad, l.rc, l.rb, (1 - s) * l.width2)};
 }
 
-// The radial map's upper halves, per configuration (sweep_map's M).
+// A geometry set up without the radial map's own fields (CapGeometry::radial_left_out),
+// completed in a copy: each call pays the set-up's arctangents that it left out.
+NUSSELT_HOST_DEVICE inline CapGeometry with_radial_fields(const CapGeometry& g) {
+  CapGeometry c = g;
+  set_radial_fields(c);
+  return c;
+}
+
+// Beyond the switch, the area still to sweep decides and gives the angle, counted back
+// from pi: a thin ellipse (ax -> 0) makes (area - switch) / (ax ay) all rounding error.
+NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_lune(const CapGeometry& g, double s,
+                                                          SweepTarget t, int* it) {
+  const double rest = t.u_comp * (g.projected_solid_angle / 2);
+  return rest < g.radial_switch_rest ? radial_ellipse_sector(g, s, kPi - 2 * rest / (g.ax * g.ay))
+                                     : radial_circle_sector(g, s, t.area, it);
+}
+
+// The two partial configurations on a geometry whose radial fields were left out.
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+radial_partial_completed(const CapGeometry& g, double s, SweepTarget t, int* it) {
+  const CapGeometry c = with_radial_fields(g);
+  return c.config == Configuration::lune ? radial_lune(c, s, t.area, t.u_comp, it)
+                                         : radial_ellipse_lune(c, s, t, it);
+}
+
+// The radial map's upper halves, per configuration (sweep_map's M). Only the partial
+// configurations read the radial map's own fields (and complete them where the set-up
+// left them out).
 struct RadialHalves {
   // the sector area is linear in the scaled angle: tp = pi u
   NUSSELT_HOST_DEVICE static PlanePoint whole(const CapGeometry& g, double s, SweepTarget t, int*) {
     return radial_whole_ellipse(g, s, kPi * t.u);
   }
-  // Beyond the switch, the area still to sweep decides and gives the angle, counted back
-  // from pi: a thin ellipse (ax -> 0) makes (area - switch) / (ax ay) all rounding error.
   NUSSELT_HOST_DEVICE static PlanePoint ellipse_lune(const CapGeometry& g, double s, SweepTarget t,
                                                      int* it) {
-    const double rest = t.u_comp * (g.projected_solid_angle / 2);
-    return rest < g.radial_switch_rest ? radial_ellipse_sector(g, s, kPi - 2 * rest / (g.ax * g.ay))
-                                       : radial_circle_sector(g, s, t.area, it);
+    if (g.radial_left_out) return radial_partial_completed(g, s, t, it);
+    return radial_ellipse_lune(g, s, t, it);
   }
   NUSSELT_HOST_DEVICE static PlanePoint lune(const CapGeometry& g, double s, SweepTarget t,
                                              int* it) {
+    if (g.radial_left_out) return radial_partial_completed(g, s, t, it);
     return radial_lune(g, s, t.area, t.u_comp, it);
   }
 };
 
-} // namespace detail
-
-// (s, t) in [0,1]^2 -> point of the projected region, uniformly (Jacobian F).
-NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s, double t,
-                                                 int* iterations = nullptr) {
-  return detail::sweep_map<detail::RadialHalves>(g, s, t, iterations);
-}
-
-// Inverse of radial_map for a point of the region: (s, t) in [0, 1]^2.
-NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g, PlanePoint p) {
-  using namespace detail;
+// The inverse on a geometry with the radial map's fields.
+NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse_of(const CapGeometry& g, PlanePoint p) {
   const double y = ::fabs(p.y);
   double area = 0, s = 0;
   // ellipse+lune: beyond the ray through the tangency point (dxl, yl), the ellipse sector
@@ -304,6 +321,27 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g,
     return {0.5, 0.5};
   }
   return sweep_inverse(g, area, s, p.y);
+}
+
+} // namespace detail
+
+// (s, t) in [0,1]^2 -> point of the projected region, uniformly (Jacobian F).
+NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s, double t,
+                                                 int* iterations = nullptr) {
+  return detail::sweep_map<detail::RadialHalves>(g, s, t, iterations);
+}
+
+namespace detail {
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline Vec2<double>
+radial_map_inverse_completed(const CapGeometry& g, PlanePoint p) {
+  return radial_map_inverse_of(with_radial_fields(g), p);
+}
+} // namespace detail
+
+// Inverse of radial_map for a point of the region: (s, t) in [0, 1]^2.
+NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse(const CapGeometry& g, PlanePoint p) {
+  if (g.radial_left_out) return detail::radial_map_inverse_completed(g, p);
+  return detail::radial_map_inverse_of(g, p);
 }
 
 } // namespace nusselt

@@ -11,8 +11,9 @@ protected:
   CapLight(Map map, Rgb Le) : map_(map), Le_(Le) {}
 
   // Finishes a set-up from the cap's axis (unit, towards the light), sin(alpha) and
-  // 1 - cos(alpha); make_cap() builds the projected cap (called only where it is needed:
-  // always for the projected maps, for the cone only for an irradiance weight).
+  // 1 - cos(alpha); make_cap() builds the projected cap for the map in use (called only
+  // where it is needed: always for the projected maps, for the cone only for an irradiance
+  // weight, where the set-up for Map::cone gives F without the radial map's own fields).
   template <class MakeCap>
   void prepare_cap(const ShadingPoint& sp, V3 axis, double sin_alpha, double one_minus_cos,
                    bool need_weight, const MakeCap& make_cap, LightSetup* s) const {

@@ -17,18 +17,26 @@ public:
     const V3 c = shape_.center;
     const double r = shape_.radius;
     auto make_cap = [&] {
-      return ProjectedCap<double>::sphere(to_core(c), r, to_core(sp.o), to_core(sp.n));
+      return ProjectedCap<double>::sphere(to_core(c), r, to_core(sp.o), to_core(sp.n), map_);
     };
+    if (map_ != Map::cone) {
+      // the core's own set-up, which finds inside or outside itself (inside: the hemisphere)
+      s->build_cap(make_cap);
+      s->inside = s->cap.configuration() == Configuration::inside;
+      if (faces(s->inside))
+        finish_projected(need_weight, s);
+      else
+        s->configuration = int(s->inside ? Configuration::inside : Configuration::invisible);
+      return;
+    }
     const V3 v = c - sp.o;
     const double d = length(v);
     s->inside = !(d > r);
-    // From outside, the first hit is on the outward-facing side; from inside, the inward.
-    const bool front = s->inside == shape_.flip_normals;
-    if (!front) {
+    if (!faces(s->inside)) {
       s->configuration = int(s->inside ? Configuration::inside : Configuration::invisible);
       return;
     }
-    if (s->inside || map_ != Map::cone) { // the core's own set-up (inside: the hemisphere)
+    if (s->inside) { // the hemisphere, from the core
       s->build_cap(make_cap);
       finish_projected(need_weight, s);
       return;
@@ -59,6 +67,9 @@ public:
   }
 
 private:
+  // From outside, the first hit is on the outward-facing side; from inside, the inward.
+  bool faces(bool inside) const { return inside == shape_.flip_normals; }
+
   int shape_index_;
   const Shape& shape_;
 };

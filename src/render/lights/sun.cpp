@@ -18,7 +18,7 @@ public:
   void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const override {
     s->begin();
     auto make_cap = [&] {
-      return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n));
+      return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map_);
     };
     prepare_cap(sp, to_light_, sin_alpha_, one_minus_cos_, need_weight, make_cap, s);
   }
