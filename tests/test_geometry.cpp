@@ -280,6 +280,29 @@ TEST(FastMath, SinCosOnMinusPiToPiWithinTheirBounds) {
   EXPECT_LE(eo, 2.0);
 }
 
+// The band solver's unreduced form: sin_cos itself up to pi/4, and within sin_cos's bounds
+// on the little beyond that its guesses may reach (3e-7 relative).
+TEST(FastMath, SinCosToQuarterPiIsSinCosWithoutReduction) {
+  const double q = kHalfPi / 2;
+  double es = 0, ec = 0, eo = 0;
+  for (double x : dense(0, q * (1 + 1e-6), 400000, {q, 0.0625})) {
+    const detail::SinCos a = detail::sin_cos_to_quarter_pi(x);
+    if (x <= q) {
+      const detail::SinCos b = detail::sin_cos(x);
+      ASSERT_EQ(a.sin, b.sin) << x;
+      ASSERT_EQ(a.cos, b.cos) << x;
+      ASSERT_EQ(a.one_minus_cos, b.one_minus_cos) << x;
+    }
+    const long double lx = x, h = sinl(lx / 2);
+    es = std::fmax(es, ulps(a.sin, sinl(lx)));
+    ec = std::fmax(ec, ulps(a.cos, cosl(lx)));
+    eo = std::fmax(eo, ulps(a.one_minus_cos, 2 * h * h));
+  }
+  EXPECT_LE(es, 1.5);
+  EXPECT_LE(ec, 1.5);
+  EXPECT_LE(eo, 2.0);
+}
+
 TEST(FastMath, Atan2WithinOneAndAHalfUlpInEveryQuadrant) {
   double e = 0;
   for (double t : dense(-kPi, kPi, 1000000, {0, kHalfPi, kPi, -kHalfPi, -kPi, kPi / 4})) {

@@ -38,16 +38,20 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
 }
 
 // One Halley step from a0 (sines sc) for f(a) = target, residual r = f(a0) - target, f' = d,
-// f'' = dd: a1 = a0 - h, h = (r / d) / (1 - (r / d) dd / (2 d)); sin and cos of a1 by the
-// addition formulas with 1 - cos h = h^2/2, sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms
-// are below 4e-28 relative), each a correction added to sin a0 or cos a0 (one rounding).
+// half_ratio = f'' / (2 f'): a1 = a0 - h, h = step / (1 - e), step = r / d, e = step half_ratio.
+// |e| is at most the guess's relative error times a0 |f''/(2f')| (below 3e-7, see
+// solve_ellipse_band), so 1 / (1 - e) = 1 + e + e^2 leaves e^3 < 3e-20 of h: one division on
+// the sample's path instead of three in a row (half_ratio's division runs beside the
+// residual's). sin and cos of a1 by the addition formulas with 1 - cos h = h^2/2,
+// sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms are below 4e-28 relative), each a
+// correction added to sin a0 or cos a0 (one rounding).
 struct RotatedAngle {
   double sin, cos;
 };
 
 NUSSELT_HOST_DEVICE NUSSELT_INLINE RotatedAngle halley_rotate(SinCos sc, double r, double d,
-                                                              double dd) {
-  const double step = r / d, h = step / (1 - step * dd / (2 * d));
+                                                              double half_ratio) {
+  const double step = r / d, e = step * half_ratio, h = step + step * (e + e * e);
   const double omc = h * h / 2, sh = h - h * omc / 3;
   return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + (sc.sin * sh - sc.cos * omc)};
 }
@@ -62,19 +66,20 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
   if (!(c > 0)) return {0, 1, 0};      // bottom of the band
   if (!(c_comp > 0)) return {1, 0, 0}; // top of the ellipse
   if (c <= kHalfPi + 1) {
-    // f = 2 phi + sin 2 phi, f' = 4 cos^2 phi, f'' = -4 sin 2 phi
-    const double p0 = band_angle_guess(c);
-    const SinCos sc = sin_cos(p0);
+    // f = 2 phi + sin 2 phi, f' = 4 cos^2 phi, f'' = -4 sin 2 phi: f''/(2f') = -tan phi
+    const double p0 = band_angle_guess(c); // <= pi/4 (1 + 3e-7)
+    const SinCos sc = sin_cos_to_quarter_pi(p0);
     const double s2 = 2 * sc.sin * sc.cos;
-    const RotatedAngle p = halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -4 * s2);
+    const RotatedAngle p =
+        halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -sc.sin / sc.cos);
     return {p.sin, p.cos, 1};
   }
   // g = 2 psi - sin 2 psi = 2 (psi - sin psi) + 2 sin psi (1 - cos psi): two terms >= 0, no
-  // cancellation; g' = 4 sin^2 psi, g'' = 4 sin 2 psi
-  const double p0 = band_angle_guess_top(c_comp);
-  const SinCos sc = sin_cos(p0);
+  // cancellation; g' = 4 sin^2 psi, g'' = 4 sin 2 psi: g''/(2g') = cot psi
+  const double p0 = band_angle_guess_top(c_comp); // <= pi/4 (1 + 3.6e-8)
+  const SinCos sc = sin_cos_to_quarter_pi(p0);
   const double r = 2 * (x_minus_sin(p0, sc.sin) + sc.sin * sc.one_minus_cos) - c_comp;
-  const RotatedAngle p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, 8 * sc.sin * sc.cos);
+  const RotatedAngle p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, sc.cos / sc.sin);
   return {p.cos, p.sin, 1}; // phi = pi/2 - psi
 }
 

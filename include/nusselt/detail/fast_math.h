@@ -101,6 +101,13 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   return {-sign * sr, omcr - 1, 2 - omcr}; // x = pi + r
 }
 
+// sin_cos for 0 <= x <= pi/4 (and a little beyond, where the kernels are as accurate), with
+// no range test or reduction: for the guesses that lie there by construction.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_to_quarter_pi(double x) {
+  const double omc = one_minus_cos_kernel(x);
+  return {sin_kernel(x), 1 - omc, omc};
+}
+
 // The cube root for the solvers' first guesses, to 1e-14 relative (not a correctly rounded
 // cbrt, which costs glibc ~130 instructions): the exponent divided by three in the bits
 // (fdlibm's constant, 5 correct bits), then two Halley steps y (y^3 + 2x) / (2y^3 + x), each
