@@ -50,8 +50,8 @@ NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
                                                        bool radial);
 
-// The radial map's own fields, zero; left_out: whether the configuration has some (the
-// radial map computes them where they were left out).
+// The radial map's own fields, zero. left_out: a partial configuration's, not computed (the
+// radial map then computes them for each call); false where zero is their value.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_radial_fields(CapGeometry& g, bool left_out) {
   g.phi_l = g.phi_l_top = g.psi_l = 0;
   g.radial_switch = g.radial_switch_angle = g.radial_switch_rest = 0;
@@ -119,7 +119,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
 // the ellipse centre; the smaller of phi_l and pi/2 - phi_l from its own arctan, the larger
 // as the complement (within an ulp of it, the angle being above pi/4).
 NUSSELT_HOST_DEVICE inline void set_radial_fields(CapGeometry& g) {
-  clear_radial_fields(g, false);
+  clear_radial_fields(g, false); // those of the other partial configuration stay zero
   if (g.config == Configuration::ellipse_lune) {
     g.psi_l = arctan2(g.yl, g.xl);
     g.radial_switch = circle_sector_area_psi(g, g.psi_l, g.yl);
