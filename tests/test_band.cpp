@@ -76,7 +76,7 @@ TEST(Band, GuessesAreWithinTheOneStepBounds) {
 // the same c and m; measured 1.25 (the solve looped before: 2-3 Halley steps on w = 2 phi and
 // a last sin_cos of w / 2, 1.49 ulps on this grid).
 TEST(Band, OneHalleyStepGivesTheRootToRounding) {
-  double worst = 0, worst_u = 0;
+  double worst = 0, worst_u = 0, worst_omc = 0;
   for (double u : band_grid()) {
     const double c = kPi * u, m = kPi * (1 - u);
     const bool top = c > kSwitch;
@@ -87,8 +87,15 @@ TEST(Band, OneHalleyStepGivesTheRootToRounding) {
     EXPECT_LE(e, 2.0) << "u " << u;
     EXPECT_EQ(b.iterations, 1);
     if (e > worst) worst = e, worst_u = u;
+    // 1 - cos phi, relative (the whole ellipse's height takes it): 2 sin^2(phi/2), or
+    // 1 - sin psi above the switch
+    const q omc = top ? 1 - sinq(x) : 2 * sinq(x / 2) * sinq(x / 2);
+    const double eo = rel_ulps(b.one_minus_cos_phi, omc);
+    EXPECT_LE(eo, 3.0) << "u " << u;
+    worst_omc = std::max(worst_omc, eo);
   }
-  std::printf("band angle: worst %.2f ulps (at u = %.17g)\n", worst, worst_u);
+  std::printf("band angle: worst %.2f ulps (at u = %.17g), 1 - cos %.2f ulps\n", worst, worst_u,
+              worst_omc);
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <nusselt/nusselt.h>
@@ -86,6 +87,66 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
   }
 }
 
+// The parallel map's whole ellipse (parallel_map.h, parallel_whole_ellipse): its height
+// against the exact height of the exact point at the band angle the map found, the angle
+// phi = atan2(sin phi, cos phi) of its (sin, cos) pair in 113 bits (so that the comparison
+// measures the height formula and not the band solve, whose 1.25 ulps test_band.cpp bounds).
+Worst check_parallel_cap(double alpha, double beta) {
+  const CapGeometry g = make_cap_geometry(alpha, beta);
+  EXPECT_EQ(g.config, Configuration::ellipse) << alpha << " " << beta;
+  const q ca = cosq(alpha), sa = sinq(alpha), cb = cosq(beta), sb = sinq(beta);
+  std::vector<double> ss = {0, 0x1p-40, 1e-9, 0.25, 0.5, 0.9, 1 - 1e-9, 1 - 0x1p-40, 1};
+  std::vector<double> ts = {0.5, 0.5 + 1e-12, 0.5 + 1e-6, 0.6, 0.75, 0.9, 1 - 1e-9, 1, 0.25, 0};
+  Worst w;
+  for (double s : ss)
+    for (double t : ts) {
+      const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
+      const double c2 = 2 * area / (g.ax * g.ay);
+      const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
+      const detail::BandAngle b = detail::solve_ellipse_band(c2, m);
+      const q phi = atan2q(q(b.sin_phi), q(b.cos_phi));
+      const PlanePoint p = parallel_map(g, s, t);
+      const q dx = (2 * q(s) - 1) * sa * fabsq(sb) * cosq(phi), y = sa * sinq(phi);
+      const q x = ca * cb + dx;
+      const q z2 = 1 - x * x - y * y;
+      w.z2 = std::max(w.z2, rel_ulps(p.z2, z2));
+      if (fabsq(dx) > q(1e-300)) w.dx = std::max(w.dx, rel_ulps(p.dx, dx));
+      if (fabsq(y) > q(1e-300)) w.y = std::max(w.y, rel_ulps(std::fabs(p.y), fabsq(y)));
+    }
+  return w;
+}
+
+TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  const double sun = 0.00465;
+  struct Case {
+    double alpha, beta;
+  };
+  const std::vector<Case> cases = {
+      {sun, sun},
+      {sun, sun + 1e-12},
+      {sun, 0.3},
+      {sun, kHalfPi},
+      {1e-8, 1e-8},
+      {0.3, 0.3 + 1e-9},
+      {0.3, 1.0},
+      {1.2, 1.2},
+      {1.5, kHalfPi},
+      {kHalfPi - 1e-9, kHalfPi},
+      {1.0, kHalfPi - 1e-12},
+  };
+  Worst all;
+  for (const Case& c : cases) {
+    const Worst w = check_parallel_cap(c.alpha, c.beta);
+    SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
+    all.z2 = std::max(all.z2, w.z2), all.dx = std::max(all.dx, w.dx), all.y = std::max(all.y, w.y);
+    EXPECT_LE(w.z2, 8.0);
+    EXPECT_LE(w.dx, 4.0);
+    EXPECT_LE(w.y, 4.0);
+  }
+  std::printf("parallel whole-ellipse point: z^2 %.2f, dx %.2f, y %.2f ulps\n", all.z2, all.dx,
+              all.y);
+}
+
 // The hemisphere seen from inside the sphere (unit disk about the normal): z^2 = 1 - s.
 TEST(Heights, InsideTheSphereHeightIsOneMinusS) {
   const CapGeometry g = make_inside_geometry();
@@ -99,6 +160,9 @@ TEST(Heights, InsideTheSphereHeightIsOneMinusS) {
 } // namespace
 #else
 TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 #endif

@@ -12,7 +12,7 @@ namespace detail {
 // passed separately so that c -> pi loses nothing. This is the ellipse band equation:
 // 2 ApE(ay sin phi) = (ax ay / 2)(2 phi + sin 2 phi).
 struct BandAngle {
-  double sin_phi, cos_phi;
+  double sin_phi, cos_phi, one_minus_cos_phi;
   int iterations;
 };
 
@@ -46,14 +46,15 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double band_angle_guess_top(double m) {
 // sin h = h - h^3/6 (|h| <= 3e-7 a0: the next terms are below 4e-28 relative), each a
 // correction added to sin a0 or cos a0 (one rounding).
 struct RotatedAngle {
-  double sin, cos;
+  double sin, cos, one_minus_cos; // 1 - cos from the guess's, by the same correction
 };
 
 NUSSELT_HOST_DEVICE NUSSELT_INLINE RotatedAngle halley_rotate(SinCos sc, double r, double d,
                                                               double half_ratio) {
   const double step = r / d, e = step * half_ratio, h = step + step * (e + e * e);
   const double omc = h * h / 2, sh = h - h * omc / 3;
-  return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + (sc.sin * sh - sc.cos * omc)};
+  const double dc = sc.sin * sh - sc.cos * omc; // cos(a0 - h) - cos(a0)
+  return {sc.sin - (sc.cos * sh + sc.sin * omc), sc.cos + dc, sc.one_minus_cos - dc};
 }
 
 // One Halley step, not a loop: from an error e0, Halley's step leaves K e0^3 with
@@ -63,8 +64,8 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE RotatedAngle halley_rotate(SinCos sc, double 
 // 0.87 (3.6e-8)^3. What is left is the rounding of the residual: measured 1.25 ulps in sin
 // and cos of phi (relative, 2^-52) against a 113-bit root (tests/test_band.cpp).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double c, double c_comp) {
-  if (!(c > 0)) return {0, 1, 0};      // bottom of the band
-  if (!(c_comp > 0)) return {1, 0, 0}; // top of the ellipse
+  if (!(c > 0)) return {0, 1, 0, 0};      // bottom of the band
+  if (!(c_comp > 0)) return {1, 0, 1, 0}; // top of the ellipse
   if (c <= kHalfPi + 1) {
     // f = 2 phi + sin 2 phi, f' = 4 cos^2 phi, f'' = -4 sin 2 phi: f''/(2f') = -tan phi
     const double p0 = band_angle_guess(c); // <= pi/4 (1 + 3e-7)
@@ -72,7 +73,7 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
     const double s2 = 2 * sc.sin * sc.cos;
     const RotatedAngle p =
         halley_rotate(sc, (2 * p0 - c) + s2, 4 * sc.cos * sc.cos, -sc.sin / sc.cos);
-    return {p.sin, p.cos, 1};
+    return {p.sin, p.cos, p.one_minus_cos, 1};
   }
   // g = 2 psi - sin 2 psi = 2 (psi - sin psi) + 2 sin psi (1 - cos psi): two terms >= 0, no
   // cancellation; g' = 4 sin^2 psi, g'' = 4 sin 2 psi: g''/(2g') = cot psi
@@ -80,11 +81,31 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
   const SinCos sc = sin_cos_to_quarter_pi(p0);
   const double r = 2 * (x_minus_sin(p0, sc.sin) + sc.sin * sc.one_minus_cos) - c_comp;
   const RotatedAngle p = halley_rotate(sc, r, 4 * sc.sin * sc.sin, sc.cos / sc.sin);
-  return {p.cos, p.sin, 1}; // phi = pi/2 - psi
+  return {p.cos, p.sin, 1 - p.sin, 1}; // phi = pi/2 - psi; sin psi <= 0.71: no cancellation
 }
 
-// Upper band of the ellipse, where the sweep area is 2 ApE(y) + L and the chord spans the
-// whole ellipse: the ellipse case, the inside case, and ellipse+lune above y = yl.
+// The whole ellipse (a fully visible cap; the hemisphere seen from inside). The point at
+// chord position w = 2s - 1 and band angle phi, dx = w ax cos(phi), y = ay sin(phi), lies at
+// scaled radius rho and angle tp with rho cos tp = w cos(phi), 1 - rho^2 = 4 s (1 - s) cos^2(phi),
+// so its height is the radial map's sum of squares (radial_whole_ellipse):
+//   z^2 = sin^2(a) 4 s (1 - s) cos^2(phi) + (sin(b - a) + sin(a) cos(b) (1 - w cos(phi)))^2,
+//   1 - w cos(phi) = (1 - cos(phi)) + 2 (1 - s) cos(phi),
+// every term >= 0 when b >= a: exact to a few ulps up to the rim and the horizon, with no
+// square root or division after the band angle (the chord's gaps to the circle need three).
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& g, double s,
+                                                             double area, double u_comp, int* it) {
+  const double c2 = 2 * area / (g.ax * g.ay);
+  const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c2
+  const BandAngle b = solve_ellipse_band(c2, c_comp);
+  *it = b.iterations;
+  const double k = g.sin_alpha * g.cos_beta * (b.one_minus_cos_phi + 2 * (1 - s) * b.cos_phi) -
+                   g.sin_alpha_minus_abs_beta;
+  const double q = 2 * g.sin_alpha * b.cos_phi;
+  return {(2 * s - 1) * (g.ax * b.cos_phi), g.ay * b.sin_phi, q * q * (s * (1 - s)) + k * k};
+}
+
+// Upper band of the ellipse+lune, above y = yl, where the sweep area is 2 ApE(y) + L and the
+// chord spans the whole ellipse (the sum of squares above has a negative sin(b - a) there).
 // z^2 = (gap to the right circle)(gap to the left circle), each a chord part plus an
 // ellipse-to-circle gap.
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
@@ -164,7 +185,7 @@ parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* i
 struct ParallelHalves {
   NUSSELT_HOST_DEVICE static PlanePoint whole(const CapGeometry& g, double s, SweepTarget t,
                                               int* it) {
-    return parallel_ellipse_band(g, s, t.area, t.u_comp, it);
+    return parallel_whole_ellipse(g, s, t.area, t.u_comp, it);
   }
   NUSSELT_HOST_DEVICE static PlanePoint ellipse_lune(const CapGeometry& g, double s, SweepTarget t,
                                                      int* it) {
