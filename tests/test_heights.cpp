@@ -1,5 +1,6 @@
-// The height z^2 = 1 - x^2 - y^2 of the radial map's whole-ellipse points (radial_map.h,
-// radial_whole_ellipse; docs/math.md §6) against 113-bit arithmetic: near the horizon and the
+// The height z^2 = 1 - x^2 - y^2 of both maps' whole-ellipse points (radial_map.h,
+// radial_whole_ellipse; parallel_map.h, parallel_whole_ellipse; docs/math.md §5-6) against
+// 113-bit arithmetic: near the horizon and the
 // rim of a sun-sized cap z^2 is ~1e-12 while x^2 + y^2 ~ 1, so double would keep nothing of
 // it and long double (64 bits) about 1e-7; __float128 keeps ~1e-22 relative.
 #include <gtest/gtest.h>
@@ -31,22 +32,22 @@ struct Worst {
   double z2 = 0, dx = 0, y = 0;
 };
 
-// The map's point for (s, t) against the exact point of the exact angles: the angle tp is the
-// one the map uses (kPi * |2t - 1|, rounded), so the comparison measures the height formula and
-// not the rounding of its argument.
-Worst check_cap(double alpha, double beta) {
+// A map's point for each (s, t) of a grid up to 2^-40 from the ends, against the exact
+// point at the map's own angle, which ref(g, s, t, &dx, &y) gives in 113 bits: so the
+// comparison measures the height formula and not the rounding of its argument.
+template <class MapFn, class RefFn>
+Worst check_points(double alpha, double beta, const MapFn& map, const RefFn& ref) {
   const CapGeometry g = make_cap_geometry(alpha, beta);
   EXPECT_EQ(g.config, Configuration::ellipse) << alpha << " " << beta;
-  const q ca = cosq(alpha), sa = sinq(alpha), cb = cosq(beta), sb = sinq(beta);
+  const q ca = cosq(alpha), cb = cosq(beta);
   std::vector<double> ss = {0, 0x1p-40, 1e-9, 0.25, 0.5, 0.9, 1 - 1e-9, 1 - 0x1p-40, 1};
   std::vector<double> ts = {0.5, 0.5 + 1e-12, 0.5 + 1e-6, 0.6, 0.75, 0.9, 1 - 1e-9, 1, 0.25, 0};
   Worst w;
   for (double s : ss)
     for (double t : ts) {
-      const PlanePoint p = radial_map(g, s, t);
-      const double tp = kPi * std::fabs(2 * t - 1);
-      const q rho = sqrtq(q(s));
-      const q dx = rho * sa * sb * cosq(q(tp)), y = rho * sa * sinq(q(tp));
+      const PlanePoint p = map(g, s, t);
+      q dx, y;
+      ref(g, s, t, &dx, &y);
       const q x = ca * cb + dx;
       const q z2 = 1 - x * x - y * y;
       w.z2 = std::max(w.z2, rel_ulps(p.z2, z2));
@@ -56,12 +57,13 @@ Worst check_cap(double alpha, double beta) {
   return w;
 }
 
-TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+// Fully visible caps on, near and above the horizon, from sun-sized to a hemisphere.
+struct Case {
+  double alpha, beta;
+};
+std::vector<Case> whole_ellipse_cases() {
   const double sun = 0.00465;
-  struct Case {
-    double alpha, beta;
-  };
-  const std::vector<Case> cases = {
+  return {
       {sun, sun},                      // sun touching the horizon
       {sun, std::nextafter(sun, 1.0)}, // one ulp above it
       {sun, sun + 1e-12},              // the rim 1e-12 rad above the horizon
@@ -76,8 +78,20 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
       {kHalfPi - 1e-9, kHalfPi},       // hemisphere less 1e-9
       {1.0, kHalfPi - 1e-12},          // cap a hair off the zenith
   };
-  for (const Case& c : cases) {
-    const Worst w = check_cap(c.alpha, c.beta);
+}
+
+// The radial map: the angle tp is kPi * |2t - 1| rounded, its point sqrt(s) (ax cos, ay sin).
+TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  for (const Case& c : whole_ellipse_cases()) {
+    const q sa = sinq(c.alpha), sb = sinq(c.beta);
+    const Worst w = check_points(
+        c.alpha, c.beta,
+        [](const CapGeometry& g, double s, double t) { return radial_map(g, s, t); },
+        [&](const CapGeometry&, double s, double t, q* dx, q* y) {
+          const double tp = kPi * std::fabs(2 * t - 1);
+          const q rho = sqrtq(q(s));
+          *dx = rho * sa * sb * cosq(q(tp)), *y = rho * sa * sinq(q(tp));
+        });
     SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
     // every term of z^2 is positive: a few roundings each (measured: z^2 <= 2.8 ulps, dx and
     // y <= 1.3; the sector formula of ellipse+lune gives <= 3.1 here, 1 - x^2 - y^2 1e27)
@@ -87,56 +101,24 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
   }
 }
 
-// The parallel map's whole ellipse (parallel_map.h, parallel_whole_ellipse): its height
-// against the exact height of the exact point at the band angle the map found, the angle
-// phi = atan2(sin phi, cos phi) of its (sin, cos) pair in 113 bits (so that the comparison
-// measures the height formula and not the band solve, whose 1.25 ulps test_band.cpp bounds).
-Worst check_parallel_cap(double alpha, double beta) {
-  const CapGeometry g = make_cap_geometry(alpha, beta);
-  EXPECT_EQ(g.config, Configuration::ellipse) << alpha << " " << beta;
-  const q ca = cosq(alpha), sa = sinq(alpha), cb = cosq(beta), sb = sinq(beta);
-  std::vector<double> ss = {0, 0x1p-40, 1e-9, 0.25, 0.5, 0.9, 1 - 1e-9, 1 - 0x1p-40, 1};
-  std::vector<double> ts = {0.5, 0.5 + 1e-12, 0.5 + 1e-6, 0.6, 0.75, 0.9, 1 - 1e-9, 1, 0.25, 0};
-  Worst w;
-  for (double s : ss)
-    for (double t : ts) {
-      const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
-      const double c2 = 2 * area / (g.ax * g.ay);
-      const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
-      const detail::BandAngle b = detail::solve_ellipse_band(c2, m);
-      const q phi = atan2q(q(b.sin_phi), q(b.cos_phi));
-      const PlanePoint p = parallel_map(g, s, t);
-      const q dx = (2 * q(s) - 1) * sa * fabsq(sb) * cosq(phi), y = sa * sinq(phi);
-      const q x = ca * cb + dx;
-      const q z2 = 1 - x * x - y * y;
-      w.z2 = std::max(w.z2, rel_ulps(p.z2, z2));
-      if (fabsq(dx) > q(1e-300)) w.dx = std::max(w.dx, rel_ulps(p.dx, dx));
-      if (fabsq(y) > q(1e-300)) w.y = std::max(w.y, rel_ulps(std::fabs(p.y), fabsq(y)));
-    }
-  return w;
-}
-
+// The parallel map (parallel_whole_ellipse): the band angle phi = atan2(sin phi, cos phi) of
+// the (sin, cos) pair its solve found (whose 1.25 ulps test_band.cpp bounds), the point at
+// chord position 2s - 1. The sum of squares measured 3.35 ulps on z^2 here; the product of
+// the chord's gaps it replaced, 2.8e8 on the hemisphere less 1e-9.
 TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
-  const double sun = 0.00465;
-  struct Case {
-    double alpha, beta;
-  };
-  const std::vector<Case> cases = {
-      {sun, sun},
-      {sun, sun + 1e-12},
-      {sun, 0.3},
-      {sun, kHalfPi},
-      {1e-8, 1e-8},
-      {0.3, 0.3 + 1e-9},
-      {0.3, 1.0},
-      {1.2, 1.2},
-      {1.5, kHalfPi},
-      {kHalfPi - 1e-9, kHalfPi},
-      {1.0, kHalfPi - 1e-12},
-  };
   Worst all;
-  for (const Case& c : cases) {
-    const Worst w = check_parallel_cap(c.alpha, c.beta);
+  for (const Case& c : whole_ellipse_cases()) {
+    const q sa = sinq(c.alpha), sb = sinq(c.beta);
+    const Worst w = check_points(
+        c.alpha, c.beta,
+        [](const CapGeometry& g, double s, double t) { return parallel_map(g, s, t); },
+        [&](const CapGeometry& g, double s, double t, q* dx, q* y) {
+          const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
+          const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
+          const detail::BandAngle b = detail::solve_ellipse_band(2 * area / (g.ax * g.ay), m);
+          const q phi = atan2q(q(b.sin_phi), q(b.cos_phi));
+          *dx = (2 * q(s) - 1) * sa * fabsq(sb) * cosq(phi), *y = sa * sinq(phi);
+        });
     SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
     all.z2 = std::max(all.z2, w.z2), all.dx = std::max(all.dx, w.dx), all.y = std::max(all.y, w.y);
     EXPECT_LE(w.z2, 8.0);
