@@ -84,24 +84,29 @@ NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double 
   return {p.cos, p.sin, 1 - p.sin, 1}; // phi = pi/2 - psi; sin psi <= 0.71: no cancellation
 }
 
-// The whole ellipse (a fully visible cap; the hemisphere seen from inside). The point at
-// chord position w = 2s - 1 and band angle phi, dx = w ax cos(phi), y = ay sin(phi), lies at
-// scaled radius rho and angle tp with rho cos tp = w cos(phi), 1 - rho^2 = 4 s (1 - s) cos^2(phi),
-// so its height is the radial map's sum of squares (radial_whole_ellipse):
-//   z^2 = sin^2(a) 4 s (1 - s) cos^2(phi) + (sin(b - a) + sin(a) cos(b) (1 - w cos(phi)))^2,
-//   1 - w cos(phi) = (1 - cos(phi)) + 2 (1 - s) cos(phi),
-// every term >= 0 when b >= a: exact to a few ulps up to the rim and the horizon, with no
-// square root or division after the band angle (the chord's gaps to the circle need three).
-NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& g, double s,
-                                                             double area, double u_comp, int* it) {
-  const double c2 = 2 * area / (g.ax * g.ay);
+// The band angle of the sweep area `area` (u_comp = 1 - area / (F/2)): 2 phi + sin 2 phi =
+// 2 (area - L) / (ax ay), its complement pi - c from u_comp (L = 0 for a whole ellipse).
+NUSSELT_HOST_DEVICE inline BandAngle band_angle(const CapGeometry& g, double area, double u_comp,
+                                                int* it) {
+  const double c2 = 2 * (area - g.half_lune) / (g.ax * g.ay);
   const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c2
   const BandAngle b = solve_ellipse_band(c2, c_comp);
   *it = b.iterations;
-  const double k = g.sin_alpha * g.cos_beta * (b.one_minus_cos_phi + 2 * (1 - s) * b.cos_phi) -
-                   g.sin_alpha_minus_abs_beta;
-  const double q = 2 * g.sin_alpha * b.cos_phi;
-  return {(2 * s - 1) * (g.ax * b.cos_phi), g.ay * b.sin_phi, q * q * (s * (1 - s)) + k * k};
+  return b;
+}
+
+// The whole ellipse (a fully visible cap; the hemisphere seen from inside). The point at
+// chord position w = 2s - 1 and band angle phi, dx = w ax cos(phi), y = ay sin(phi), lies at
+// scaled radius rho and angle tp with rho cos tp = w cos(phi), 1 - rho^2 = 4 s (1 - s) cos^2(phi),
+// so its height is the radial map's sum of squares (whole_ellipse_height2) with
+// 1 - w cos(phi) = (1 - cos(phi)) + 2 (1 - s) cos(phi): no square root or division after
+// the band angle (the chord's gaps to the circle need three).
+NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& g, double s,
+                                                             double area, double u_comp, int* it) {
+  const BandAngle b = band_angle(g, area, u_comp, it);
+  const double one_minus_rho2 = 4 * (s * (1 - s)) * (b.cos_phi * b.cos_phi);
+  return {(2 * s - 1) * (g.ax * b.cos_phi), g.ay * b.sin_phi,
+          whole_ellipse_height2(g, one_minus_rho2, b.one_minus_cos_phi + 2 * (1 - s) * b.cos_phi)};
 }
 
 // Upper band of the ellipse+lune, above y = yl, where the sweep area is 2 ApE(y) + L and the
@@ -110,10 +115,7 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& 
 // ellipse-to-circle gap.
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
                                                             double area, double u_comp, int* it) {
-  const double c2 = 2 * (area - g.half_lune) / (g.ax * g.ay);
-  const double c_comp = g.projected_solid_angle * u_comp / (g.ax * g.ay); // pi - c2
-  const BandAngle b = solve_ellipse_band(c2, c_comp);
-  *it = b.iterations;
+  const BandAngle b = band_angle(g, area, u_comp, it);
   const double half = g.ax * b.cos_phi;
   const double y = g.ay * b.sin_phi;
   // 1 - y^2 = cos^2(alpha) + (ay cos(phi))^2: exact even where y rounds towards 1

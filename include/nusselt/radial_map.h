@@ -62,20 +62,16 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
   return {dx, y, ray_height2(r, rc, rb, width2 + (1 - s) * re * re)};
 }
 
-// The whole ellipse (a fully visible cap; the hemisphere seen from inside): at
-// x = xe + rho ax cos tp, y = rho ay sin tp (rho = sqrt(s)) the height is a sum of squares,
-//   z^2 = 1 - x^2 - y^2 = sin^2(a) (1 - s) + (cos(a) sin(b) - rho sin(a) cos(b) cos tp)^2,
-// and the second base is sin(b - a) + sin(a) cos(b) (1 - rho cos tp) with
-// 1 - rho cos tp = (1 - s)/(1 + rho) + rho (1 - cos tp): every term >= 0 when b >= a, so
-// z^2 is exact to a few ulps up to the rim and the horizon (docs/math.md §6).
+// The whole ellipse (a fully visible cap; the hemisphere seen from inside): the point
+// x = xe + rho ax cos tp, y = rho ay sin tp (rho = sqrt(s)), its height a sum of squares
+// (whole_ellipse_height2) with 1 - rho^2 = 1 - s and
+// 1 - rho cos tp = (1 - s)/(1 + rho) + rho (1 - cos tp), both without cancellation.
 NUSSELT_HOST_DEVICE inline PlanePoint radial_whole_ellipse(const CapGeometry& g, double s,
                                                            double tp) {
   const double rho = ::sqrt(s), one_minus_s = 1 - s;
   const SinCos sc = sin_cos(tp); // tp in [0, pi]
-  const double k = g.sin_alpha * g.cos_beta * (one_minus_s / (1 + rho) + rho * sc.one_minus_cos) -
-                   g.sin_alpha_minus_abs_beta;
   return {rho * g.ax * sc.cos, rho * g.ay * sc.sin,
-          g.sin_alpha * g.sin_alpha * one_minus_s + k * k};
+          whole_ellipse_height2(g, one_minus_s, one_minus_s / (1 + rho) + rho * sc.one_minus_cos)};
 }
 
 // The root of t^3 + p t = q (p, q >= 0): from the smaller of its two upper bounds q / p and

@@ -79,6 +79,13 @@ struct SinCos {
   double sin, cos, one_minus_cos;
 };
 
+// sin_cos for 0 <= x <= pi/4 (and a little beyond, where the kernels are as accurate), with
+// no range test or reduction: for the guesses that lie there by construction.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_to_quarter_pi(double x) {
+  const double omc = one_minus_cos_kernel(x);
+  return {sin_kernel(x), 1 - omc, omc};
+}
+
 // For |x| <= 3.5 (every angle of the maps lies in [-pi, pi]). x is reduced by n quarter
 // turns, n in {0, 1, 2}, with pi/2 split in three parts (Cody & Waite): the first two have
 // 33 significant bits, so n times them and x - n P1 are exact and the reduced argument
@@ -90,8 +97,8 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   if (!(a <= 3.5)) return {::sin(x), ::cos(x), 1 - ::cos(x)}; // outside the contract
   const double sign = x < 0 ? -1.0 : 1.0;
   if (a <= 0.78539816339744828) { // pi/4
-    const double omc = one_minus_cos_kernel(a);
-    return {sign * sin_kernel(a), 1 - omc, omc};
+    const SinCos k = sin_cos_to_quarter_pi(a);
+    return {sign * k.sin, k.cos, k.one_minus_cos};
   }
   const int n = a < 2.3561944901923448 ? 1 : 2; // 3 pi/4
   const double r = ((a - n * P1) - n * P2) - n * P3;
@@ -99,13 +106,6 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   // x = pi/2 + r; below 1.2, 1 + sin r would lose a bit: the kernel covers it
   if (n == 1) return {sign * (1 - omcr), -sr, a <= 1.2 ? one_minus_cos_kernel(a) : 1 + sr};
   return {-sign * sr, omcr - 1, 2 - omcr}; // x = pi + r
-}
-
-// sin_cos for 0 <= x <= pi/4 (and a little beyond, where the kernels are as accurate), with
-// no range test or reduction: for the guesses that lie there by construction.
-NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_to_quarter_pi(double x) {
-  const double omc = one_minus_cos_kernel(x);
-  return {sin_kernel(x), 1 - omc, omc};
 }
 
 // The cube root for the solvers' first guesses, to 1e-14 relative (not a correctly rounded
