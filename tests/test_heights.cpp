@@ -129,6 +129,77 @@ TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
               all.y);
 }
 
+// The parallel map's upper band of an ellipse+lune (parallel_ellipse_band: above the tangency
+// height yl, the chord spans the whole ellipse). There z^2 vanishes at the tangency point
+// (xl, yl), the inherent zero where the rim meets the horizon, and near it z^2 depends on the
+// cap's angles with an unbounded gain: a relative error against the exact angles would
+// measure that conditioning, not the formula. So the test is one of backward error: the
+// height must be the exact height, at the map's own angle and chord position, of a cap whose
+// alpha and beta lie within 4 ulps of the given ones (plus 4 ulps of z^2 for the final
+// roundings). With z^2 = sin^2(a) 4 s (1 - s) cos^2(phi) + k^2 and
+// k = cos(a) sin(b) - (2s - 1) sin(a) cos(b) cos(phi), the heights over that box of angles
+// span [min t1 + min k^2, max t1 + max k^2] (min k^2 = 0 where k changes sign in the box).
+// Measured: 0 ulps beyond the box; the product of the chord's gaps to the circle it replaced,
+// 290 ulps beyond it for (0.3, 0.01) and 3.4e5 for (0.00465, 1e-5), just above yl at s = 1.
+TEST(Heights, ParallelUpperBandHeightIsBackwardExact) {
+  const double sun = 0.00465;
+  const std::vector<Case> cases = {
+      {0.3, 0.2},       {0.3, 0.01},
+      {sun, 0.004},     {sun, 1e-5},
+      {sun, 1e-7},      {1.2, 1.1},
+      {1.5707, 1.5706}, {kHalfPi - 1e-9, kHalfPi - 2e-9},
+      {1.0, 0.5},       {kHalfPi - 1e-9, 1e-3},
+  };
+  const q ulp = q(2.220446049250313e-16);
+  double worst = 0;
+  int points = 0;
+  for (const Case& c : cases) {
+    const CapGeometry g = make_cap_geometry(c.alpha, c.beta);
+    ASSERT_EQ(g.config, Configuration::ellipse_lune) << c.alpha << " " << c.beta;
+    // t over the band, and densely just above the switch (the tangency height)
+    const double t_switch = 0.5 + g.parallel_switch / g.projected_solid_angle;
+    std::vector<double> ts = {1, 1 - 1e-9, 1 - 1e-15};
+    for (int k = 0; k < 200; ++k) ts.push_back(t_switch + (1 - t_switch) * k / 200.0);
+    for (int k = 1; k <= 60; ++k) {
+      ts.push_back(t_switch * (1 + k * 1e-13));
+      ts.push_back(t_switch + (1 - t_switch) * k * 1e-6);
+    }
+    double case_worst = 0;
+    for (double s : {0.0, 0x1p-40, 1e-9, 0.25, 0.5, 0.9, 1 - 1e-9, 1 - 0x1p-40, 1.0})
+      for (double t : ts) {
+        const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
+        if (!(t <= 1) || !(area > g.parallel_switch)) continue;
+        const double c2 = 2 * (area - g.half_lune) / (g.ax * g.ay);
+        const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
+        const detail::BandAngle b = detail::solve_ellipse_band(c2, m);
+        const q cp = cosq(atan2q(q(b.sin_phi), q(b.cos_phi))), w = 2 * q(s) - 1;
+        q t1_lo = 1e300, t1_hi = -1, k_lo = 1e300, k_hi = -1e300, z2 = 0;
+        for (int i = -1; i <= 1; ++i)
+          for (int j = -1; j <= 1; ++j) {
+            const q a = q(c.alpha) * (1 + 4 * i * ulp), be = q(c.beta) * (1 + 4 * j * ulp);
+            const q t1 = sinq(a) * sinq(a) * 4 * q(s) * (1 - q(s)) * cp * cp;
+            const q k = cosq(a) * sinq(be) - w * sinq(a) * cosq(be) * cp;
+            if (i == 0 && j == 0) z2 = t1 + k * k;
+            t1_lo = std::min(t1_lo, t1), t1_hi = std::max(t1_hi, t1);
+            k_lo = std::min(k_lo, k), k_hi = std::max(k_hi, k);
+          }
+        const q k2_lo = k_lo > 0 ? k_lo * k_lo : k_hi < 0 ? k_hi * k_hi : q(0);
+        const q lo = (t1_lo + k2_lo) * (1 - 4 * ulp);
+        const q hi = (t1_hi + std::max(k_lo * k_lo, k_hi * k_hi)) * (1 + 4 * ulp);
+        const PlanePoint p = parallel_map(g, s, t);
+        const q got = q(p.z2);
+        const q beyond = got < lo ? lo - got : got > hi ? got - hi : q(0);
+        if (z2 > 0) case_worst = std::max(case_worst, double(beyond / z2 / ulp));
+        ++points;
+      }
+    EXPECT_EQ(case_worst, 0.0) << "alpha " << c.alpha << " beta " << c.beta
+                               << ": z^2 this many ulps outside the heights of nearby caps";
+    worst = std::max(worst, case_worst);
+  }
+  EXPECT_GT(points, 20000);
+  std::printf("parallel upper band: %d points, worst %.3g ulps outside the box\n", points, worst);
+}
+
 // The hemisphere seen from inside the sphere (unit disk about the normal): z^2 = 1 - s.
 TEST(Heights, InsideTheSphereHeightIsOneMinusS) {
   const CapGeometry g = make_inside_geometry();
@@ -145,6 +216,9 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+TEST(Heights, ParallelUpperBandHeightIsBackwardExact) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 #endif

@@ -110,22 +110,20 @@ NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& 
 }
 
 // Upper band of the ellipse+lune, above y = yl, where the sweep area is 2 ApE(y) + L and the
-// chord spans the whole ellipse (the sum of squares above has a negative sin(b - a) there).
-// z^2 = (gap to the right circle)(gap to the left circle), each a chord part plus an
-// ellipse-to-circle gap.
+// chord spans the whole ellipse. The height is the same sum of two squares as the whole
+// ellipse's, with k = cos(a) sin(b) - w sin(a) cos(b) cos(phi) as a difference: sin(b - a) < 0
+// here would make the whole ellipse's form cancel wherever sin(a) cos(b) (1 - w cos(phi)) is
+// near sin(a - b) (at small beta, the whole band), while this difference cancels only where k
+// itself vanishes, at the tangency point (xl, yl), an inherent zero of z^2. The product of
+// the chord's gaps to the circle it replaces lost up to 3.4e5 ulps there beyond what the
+// cap's angles determine (tests/test_heights.cpp, ParallelUpperBandHeightIsBackwardExact).
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
                                                             double area, double u_comp, int* it) {
   const BandAngle b = band_angle(g, area, u_comp, it);
-  const double half = g.ax * b.cos_phi;
-  const double y = g.ay * b.sin_phi;
-  // 1 - y^2 = cos^2(alpha) + (ay cos(phi))^2: exact even where y rounds towards 1
-  const double ay_cos = g.ay * b.cos_phi; // sqrt(ay^2 - y^2)
-  const double c = ::sqrt(g.cos2_alpha + ay_cos * ay_cos);
-  // yl^2 - y^2 = (ay^2 - y^2) - (ay^2 - yl^2), exact at the top of the ellipse
-  const double right =
-      2 * (1 - s) * half + ellipse_circle_gap(g, y, half, c, ay_cos * ay_cos - g.ay2_minus_yl2);
-  const double left = 2 * s * half + left_gap(g, c, half);
-  return {(2 * s - 1) * half, y, right * left};
+  const double w = 2 * s - 1;
+  const double k = g.cos_alpha * g.sin_beta - w * (g.sin_alpha * g.cos_beta) * b.cos_phi;
+  const double one_minus_rho2 = 4 * (s * (1 - s)) * (b.cos_phi * b.cos_phi);
+  return {w * (g.ax * b.cos_phi), g.ay * b.sin_phi, ellipse_height2(g, one_minus_rho2, k)};
 }
 
 // Ellipse+lune below y = yl: chord from the ellipse's left arc to the circle.

@@ -33,15 +33,21 @@ NUSSELT_HOST_DEVICE inline double right_gap(const CapGeometry& g, const PlanePoi
   return (x >= 0 || c + x > 0.25) && c + x > 0 ? p.z2 / (c + x) : c - x;
 }
 
-// Height of a point of the whole ellipse (beta >= alpha) at scaled radius rho and scaled
-// angle tp about its centre, given 1 - rho^2 and 1 - rho cos tp, each without cancellation:
-//   z^2 = 1 - x^2 - y^2 = sin^2(a) (1 - rho^2) + (sin(b - a) + sin(a) cos(b) (1 - rho cos tp))^2,
-// every term >= 0, so z^2 is exact to a few ulps up to the rim and the horizon (docs/math.md
-// §5-6; the second base is cos(a) sin(b) - rho sin(a) cos(b) cos tp).
+// Height of a point of the ellipse (beta >= 0) at scaled radius rho and scaled angle tp about
+// its centre: z^2 = 1 - x^2 - y^2 = sin^2(a) (1 - rho^2) + k^2, k = cos(a) sin(b) -
+// rho sin(a) cos(b) cos tp (the height of the rim plane's point; docs/math.md §5-6). Two
+// squares, so z^2 is as exact as 1 - rho^2 and k are. The whole ellipse (beta >= alpha) gets
+// k = sin(b - a) + sin(a) cos(b) (1 - rho cos tp), every term >= 0 given 1 - rho^2 and
+// 1 - rho cos tp without cancellation: exact to a few ulps up to the rim and the horizon.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double ellipse_height2(const CapGeometry& g,
+                                                          double one_minus_rho2, double k) {
+  return g.sin_alpha * g.sin_alpha * one_minus_rho2 + k * k;
+}
+
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double
 whole_ellipse_height2(const CapGeometry& g, double one_minus_rho2, double one_minus_rho_cos) {
-  const double k = g.sin_alpha * g.cos_beta * one_minus_rho_cos - g.sin_alpha_minus_abs_beta;
-  return g.sin_alpha * g.sin_alpha * one_minus_rho2 + k * k;
+  return ellipse_height2(g, one_minus_rho2,
+                         g.sin_alpha * g.cos_beta * one_minus_rho_cos - g.sin_alpha_minus_abs_beta);
 }
 
 // Both maps sweep the upper half (y >= 0) and mirror it for t < 1/2: u = |2t - 1| picks
