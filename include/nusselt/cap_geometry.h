@@ -89,7 +89,6 @@ struct CapGeometry {
   double ax, ay;                   // semi-axes
   double cos2_alpha;               // 1 - ay^2
   double sin_alpha_minus_abs_beta; // sin(alpha - |beta|)
-  double cos_alpha_minus_cos_beta; // ellipse case: 2 sin((a+b)/2) sin((b-a)/2) >= 0
   double half_ellipse;             // E: half the (visible) ellipse area
   double projected_solid_angle;    // F = 2 (E + L)
   // partial visibility only (zero otherwise: clear_partial)
@@ -171,12 +170,24 @@ NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, doubl
 // half = x_ell(y) and c = sqrt(1 - y^2) are passed by callers that know them more exactly
 // than a rounded y tells (near the top of a large ellipse, y -> 1).
 // yl2_minus_y2 = yl^2 - y^2, passed where the caller has it without cancellation.
+// cos(alpha) - cos(beta) >= 0 of a whole ellipse (beta >= alpha), without cancellation:
+// (cos^2 a - cos^2 b) / (cos a + cos b) = sin(b - a) sin(b + a) / (cos a + cos b), every
+// factor from the set-up's sines and cosines (sin(a - b) = 0: cos a = cos b, also where
+// both cosines vanish). Only the parallel map's inverse reads it: computed there, not in
+// every set-up.
+NUSSELT_HOST_DEVICE inline double cos_alpha_minus_cos_beta(const CapGeometry& g) {
+  const double sin_d = g.sin_alpha_minus_abs_beta;
+  return sin_d < 0 ? -sin_d * (g.sin_alpha * g.cos_beta + g.cos_alpha * g.abs_sin_beta) /
+                         (g.cos_alpha + g.cos_beta)
+                   : 0;
+}
+
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
                                                      double c, double yl2_minus_y2) {
   const double to_circle = g.eps - y * y / (1 + c); // c - xe
   // |cos(b) c - cos(a)|: ellipse case (c < xl): (cos a - cos b) + cos(b) y^2 / (1 + c), both >= 0
   const bool whole = g.config == Configuration::ellipse || g.config == Configuration::inside;
-  const double num = whole ? g.cos_alpha_minus_cos_beta + g.cos_beta * y * y / (1 + c)
+  const double num = whole ? cos_alpha_minus_cos_beta(g) + g.cos_beta * y * y / (1 + c)
                            : g.cos_beta * ::fabs(yl2_minus_y2) / (c + g.xl);
   // gap = (c - xe - x_ell) = num^2 / (c - xe + x_ell) <= c - xe + x_ell; where the ellipse
   // touches the circle (the top of a hemispherical cap) both may round to 0

@@ -82,7 +82,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
   if (!(sa > 0) || (sb < 0 && !(sin_d > 0))) { // alpha = 0 or beta <= -alpha
     g.config = Configuration::invisible;
     g.xe = g.eps = g.one_minus_xe2 = g.ax = g.ay = g.cos2_alpha = 0;
-    g.sin_alpha_minus_abs_beta = g.cos_alpha_minus_cos_beta = 0;
+    g.sin_alpha_minus_abs_beta = 0;
     g.half_ellipse = g.projected_solid_angle = 0;
     clear_partial(g);
     return;
@@ -96,18 +96,11 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
   g.sin_alpha_minus_abs_beta = sin_d;
   if (!(sin_d > 0)) { // beta >= alpha
     g.config = Configuration::ellipse;
-    // 2 sin((a+b)/2) sin((b-a)/2) >= 0 from exact angles; from sines and cosines, as
-    // (cos^2 a - cos^2 b) / (cos a + cos b) = sin(b - a) sin(b + a) / (cos a + cos b)
-    // (sin_d = 0: cos a = cos b, also where both cosines vanish)
-    g.cos_alpha_minus_cos_beta = ad          ? -2 * ad->hp * ad->h
-                                 : sin_d < 0 ? -sin_d * (sa * cb + ca * sb) / (ca + cb)
-                                             : 0;
     g.half_ellipse = kPi * g.ax * g.ay / 2;
     g.projected_solid_angle = 2 * g.half_ellipse;
     clear_partial(g);
     return;
   }
-  g.cos_alpha_minus_cos_beta = 0;
   const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
   build_partial_geometry(g, a.h, a.hp, radial);
 }

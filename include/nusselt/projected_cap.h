@@ -22,7 +22,11 @@ struct DirectionSample {
 
 // Orthonormal frame: z = shading normal, x towards the projection of the cap centre.
 struct Frame {
-  Vec3<double> x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  Vec3<double> x, y, z;
+  NUSSELT_HOST_DEVICE Frame() : x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1} {}
+  // Not written: for set-ups that write every axis on every path (ProjectedCap's).
+  struct Unset {};
+  NUSSELT_HOST_DEVICE explicit Frame(Unset) {}
   NUSSELT_HOST_DEVICE Vec3<double> to_world(Vec3<double> v) const {
     return v.x * x + v.y * y + v.z * z;
   }
@@ -82,6 +86,7 @@ public:
   NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta, Map map = Map::radial) {
     const bool radial = map == Map::radial;
     ProjectedCap c(Unset{});
+    c.frame_ = Frame{}; // the local frame is the world frame
     c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta), radial);
     if (c.status_ != Status::ok) c.geo_ = CapGeometry{};
     c.check_representable();
@@ -209,7 +214,7 @@ private:
   // The set-ups' start: the geometry not yet written (every set-up path writes all of it,
   // through build_cap_geometry or fail(); see CapGeometry).
   struct Unset {};
-  NUSSELT_HOST_DEVICE explicit ProjectedCap(Unset) {}
+  NUSSELT_HOST_DEVICE explicit ProjectedCap(Unset) : frame_(Frame::Unset{}) {}
 
   // Records a refused set-up. The frame is kept: sample() on it returns the normal.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void fail(Status s) {
@@ -232,6 +237,7 @@ private:
   // every check in order, so that each refusal names its first problem.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_checked(Vec3<double> nd, Vec3<double> cd,
                                                            Vec3<double> pd, double r, bool radial) {
+    frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
       fail(Status::not_finite);
@@ -244,6 +250,7 @@ private:
 
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
                                                             double a, bool radial) {
+    frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     const Vec3<double> ud = detail::normalized(dd);
     if (!is_finite(dd) || !is_finite(a)) {
