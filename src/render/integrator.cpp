@@ -77,7 +77,11 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   return true;
 }
 
-const LightSetup& Integrator::setup(LightCache& c, size_t light, const ShadingPoint& sp) const {
+// setup(), sampling_setup() and light_contribution() are inlined at every use, as GCC did
+// by itself before sampling_setup() existed: its inlining of the three moved with each small
+// change (each call left out of line cost 1-2 % of a render's instructions with `all`).
+[[gnu::always_inline]] inline const LightSetup& Integrator::setup(LightCache& c, size_t light,
+                                                                  const ShadingPoint& sp) const {
   LightSetup& s = c.setups[light];
   if (!s.ready) {
     const Light& l = *lights_[light];
@@ -92,6 +96,19 @@ const LightSetup& Integrator::setup(LightCache& c, size_t light, const ShadingPo
     if (c.configurations && s.configuration >= 0) ++c.configurations[s.configuration];
   }
   return s;
+}
+
+[[gnu::always_inline]] inline const LightSetup&
+Integrator::sampling_setup(LightCache& c, size_t light, const ShadingPoint& sp) const {
+  const LightSetup& s = setup(c, light, sp);
+  if (s.deferred) complete_setup(c, light, sp);
+  return s;
+}
+
+// Out of line: the deferred set-ups are the rare case.
+[[gnu::noinline]] void Integrator::complete_setup(LightCache& c, size_t light,
+                                                  const ShadingPoint& sp) const {
+  lights_[light]->complete(sp, &c.setups[light]);
 }
 
 double Integrator::selection_pdf(LightCache& c, size_t light, const ShadingPoint& sp) const {
@@ -144,9 +161,11 @@ bool Integrator::select(LightCache& c, const ShadingPoint& sp, double* u, size_t
   return true;
 }
 
-Rgb Integrator::light_contribution(const Shading& sh, LightCache& c, size_t light, Vec2<double> u,
-                                   double select_pdf, int ne, int nb) const {
-  const LightSetup& st = setup(c, light, sh.sp);
+[[gnu::always_inline]] inline Rgb Integrator::light_contribution(const Shading& sh, LightCache& c,
+                                                                 size_t light, Vec2<double> u,
+                                                                 double select_pdf, int ne,
+                                                                 int nb) const {
+  const LightSetup& st = sampling_setup(c, light, sh.sp);
   LightSample ls;
   if (!st.usable || !lights_[light]->sample(sh.sp, st, u, &ls)) return Rgb(0);
   const V3 wo = sh.frame.to_local(ls.w);
@@ -190,7 +209,7 @@ Rgb Integrator::hit_emitter(const Hit& h, V3 w, const Shading* sh, LightCache* c
   const Rgb Le = lights_[i]->radiance_at(h, w);
   if (is_black(Le) || !sh || delta || ne <= 0) return Le;
   const double pl =
-      selection_pdf(*c, i, sh->sp) * lights_[i]->pdf(sh->sp, setup(*c, i, sh->sp), w, &h);
+      selection_pdf(*c, i, sh->sp) * lights_[i]->pdf(sh->sp, sampling_setup(*c, i, sh->sp), w, &h);
   return power_heuristic(nb, pb, ne, pl) * Le;
 }
 
@@ -202,8 +221,8 @@ Rgb Integrator::escaped(V3 w, const Shading* sh, LightCache* c, int nb, double p
     if (is_black(Le)) continue;
     double wgt = 1;
     if (sh && !delta && ne > 0) {
-      const double pl =
-          selection_pdf(*c, i, sh->sp) * lights_[i]->pdf(sh->sp, setup(*c, i, sh->sp), w, nullptr);
+      const double pl = selection_pdf(*c, i, sh->sp) *
+                        lights_[i]->pdf(sh->sp, sampling_setup(*c, i, sh->sp), w, nullptr);
       wgt = power_heuristic(nb, pb, ne, pl);
     }
     L += wgt * Le;
@@ -225,7 +244,7 @@ PixelClass Integrator::classify(V3 o, V3 d, Workspace& ws) const {
   c.configurations = nullptr; // the pass's set-ups are not the render's
   int tested = 0, visible = 0;
   for (size_t i = 0; i < lights_.size(); ++i) {
-    const LightSetup& st = setup(c, i, sh.sp);
+    const LightSetup& st = sampling_setup(c, i, sh.sp);
     if (!st.usable) continue;
     for (int k = 0; k < (lights_[i]->is_delta() ? 1 : 16); ++k) {
       LightSample ls;

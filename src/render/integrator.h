@@ -50,6 +50,9 @@ public:
 private:
   bool make_shading(const Hit& h, V3 d, Shading* out) const;
   const LightSetup& setup(LightCache& c, size_t light, const ShadingPoint& sp) const;
+  // The set-up, completed for sampling and pdfs (setup() may leave it deferred: its weight only).
+  const LightSetup& sampling_setup(LightCache& c, size_t light, const ShadingPoint& sp) const;
+  void complete_setup(LightCache& c, size_t light, const ShadingPoint& sp) const;
   // Probability that the light sampling at sp picks `light` for one sample (1 for `all`).
   double selection_pdf(LightCache& c, size_t light, const ShadingPoint& sp) const;
   // Picks a light from u (u rescaled for re-use); false if no light can be picked.

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <lights/light.h>
 #include <nusselt/cap_geometry.h>
 #include <render.h>
 
@@ -206,6 +207,54 @@ TEST(LightSelection, IrradianceSelectionIsNoiseFree) {
   o.pixel_centers = true;
   o.light_selection = nr::LightSelection::irradiance;
   EXPECT_GT(worst(nr::render(*scene, o).image), 1e-2) << "cone sampling is not noise-free";
+}
+
+// Irradiance selection weighs every light at every shading point and samples one. A fully
+// visible sphere's weight mean(Le) F needs no cap (F = pi sin^2(alpha) sin(beta)): the
+// projected maps leave its set-up deferred until it is sampled or asked a pdf (complete()),
+// the cone never builds one. The weight matches the quadrature of F (exact here: the
+// integrand is linear in cos and trigonometric of degree 1) and the completed cap's F; a
+// cap crossing the horizon is built at once, and nothing is deferred without a weight.
+TEST(LightSelection, FullyVisibleWeightNeedsNoCap) {
+  const V above{1.6, 1.0, 1.2}, across{2.4, -0.5, 0.3};
+  const auto scene = nr::load_scene_string(
+      plane_scene(sphere_light(above, 0.3, 5) + sphere_light(across, 0.5, 3)), "defer");
+  const V p = plane_point(5, 7);
+  const nr::ShadingPoint sp{nr::V3(p.x, p.y, p.z), nr::V3(0, 0, 1), 0};
+  ASSERT_EQ(scene->emitters.size(), 2u);
+  for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+    SCOPED_TRACE(nusselt::map_name(m));
+    const auto full = nr::make_sphere_light(*scene, scene->emitters[0], m);
+    nr::LightSetup s;
+    full->prepare(sp, true, &s);
+    EXPECT_TRUE(s.usable);
+    EXPECT_EQ(s.deferred, m != Map::cone);
+    EXPECT_EQ(s.configuration, int(nusselt::Configuration::ellipse));
+    const double F = sphere_F(above, 0.3, p);
+    EXPECT_NEAR(s.weight, 5 * F, 1e-10 * 5 * F);
+    full->complete(sp, &s);
+    EXPECT_FALSE(s.deferred);
+    if (m != Map::cone) {
+      EXPECT_NEAR(s.cap.projected_solid_angle(), F, 1e-12 * F);
+    }
+    nr::LightSample ls;
+    ASSERT_TRUE(full->sample(sp, s, {0.3, 0.7}, &ls));
+    EXPECT_GT(ls.pdf, 0);
+    EXPECT_DOUBLE_EQ(full->pdf(sp, s, ls.w, nullptr), ls.pdf);
+    nr::LightSetup no_weight;
+    full->prepare(sp, false, &no_weight);
+    EXPECT_FALSE(no_weight.deferred);
+    EXPECT_TRUE(no_weight.usable);
+
+    const auto partial = nr::make_sphere_light(*scene, scene->emitters[1], m);
+    nr::LightSetup t;
+    partial->prepare(sp, true, &t);
+    EXPECT_FALSE(t.deferred);
+    EXPECT_TRUE(t.usable);
+    EXPECT_NE(t.configuration, int(nusselt::Configuration::ellipse));
+    const double Fp = sphere_F(across, 0.5, p);
+    EXPECT_NEAR(t.weight, 3 * Fp, 1e-4 * 3 * Fp);
+  }
 }
 
 // Every selection mode, with and without MIS, estimates the same image as `all`: mesh and

@@ -7,19 +7,47 @@
 namespace nusselt::render {
 
 class CapLight : public Light {
+public:
+  void complete(const ShadingPoint& sp, LightSetup* s) const final {
+    if (!s->deferred) return;
+    s->build_cap([&] { return make_cap(sp); });
+    s->deferred = false;
+    s->usable = !s->cap.empty();
+  }
+
 protected:
   CapLight(Map map, Rgb Le) : map_(map), Le_(Le) {}
 
+  // The light's projected cap seen from sp, set up for the map in use (Map::cone: the
+  // geometry without the radial map's own fields, for F).
+  virtual ProjectedCap<double> make_cap(const ShadingPoint& sp) const = 0;
+
+  // Irradiance selection asks every light for its weight mean(Le) F at every shading point
+  // and samples one of them. A fully visible cap's F is its ellipse's area,
+  // pi ax ay = pi sin^2(alpha) sin(beta): the weight needs no cap, which the projected maps
+  // build only when the light is sampled or its pdf is asked (complete()) and the cone never
+  // needs. Partial caps (and those within 1e-9 of it) take the full set-up: their F has the
+  // lune. True where the set-up is done.
+  bool weigh_fully_visible(double sin_alpha, double sin_beta, LightSetup* s) const {
+    if (!(sin_beta > sin_alpha * (1 + 1e-9))) return false;
+    const double F = kPi * sin_alpha * sin_alpha * sin_beta;
+    if (!(F >= 1e-300)) return false; // the core decides what is too small to sample
+    s->usable = true;
+    s->configuration = int(Configuration::ellipse);
+    s->weight = mean(Le_) * F;
+    s->deferred = !s->cone;
+    return true;
+  }
+
   // Finishes a set-up from the cap's axis (unit, towards the light), sin(alpha) and
-  // 1 - cos(alpha); make_cap() builds the projected cap for the map in use (called only
-  // where it is needed: always for the projected maps, for the cone only for an irradiance
-  // weight, where the set-up for Map::cone gives F without the radial map's own fields).
-  template <class MakeCap>
+  // 1 - cos(alpha). The projected cap is built only where it is needed: for the projected
+  // maps always (deferred for a fully visible weight), for the cone only for the irradiance
+  // weight of a partial cap.
   void prepare_cap(const ShadingPoint& sp, V3 axis, double sin_alpha, double one_minus_cos,
-                   bool need_weight, const MakeCap& make_cap, LightSetup* s) const {
+                   bool need_weight, LightSetup* s) const {
     s->ready = true;
+    const double sb = dot(axis, sp.n); // sin(beta)
     if (map_ == Map::cone) {
-      const double sb = dot(axis, sp.n); // sin(beta)
       s->cone = true;
       s->cone_setup.frame = Basis(axis);
       s->cone_setup.one_minus_cos = one_minus_cos;
@@ -28,14 +56,15 @@ protected:
                              : sb >= 0       ? Configuration::ellipse_lune
                              : s->usable     ? Configuration::lune
                                              : Configuration::invisible);
-      if (need_weight && s->usable) {
-        s->build_cap(make_cap);
+      if (need_weight && s->usable && !weigh_fully_visible(sin_alpha, sb, s)) {
+        s->build_cap([&] { return make_cap(sp); });
         s->weight = mean(Le_) * s->cap.projected_solid_angle();
       }
       return;
     }
     s->cone = false;
-    s->build_cap(make_cap);
+    if (need_weight && weigh_fully_visible(sin_alpha, sb, s)) return;
+    s->build_cap([&] { return make_cap(sp); });
     finish_projected(need_weight, s);
   }
   // A set-up whose cap is already built (and sampled with the map in use).

@@ -50,6 +50,9 @@ struct LightSetup {
   int configuration = -1; // nusselt::Configuration of a sphere/sun set-up, else -1
   bool cone = false;      // uses `cone` (else `cap`)
   bool inside = false;    // o inside a sphere light
+  // The weight is known but `cap` is not built yet (a fully visible cap under irradiance
+  // selection): Light::complete() builds it before the set-up is sampled or asked a pdf.
+  bool deferred = false;
   ConeSetup cone_setup;
   ProjectedCap<double> cap;
   // Builds the cap in place from make() (a prvalue ProjectedCap): initialising from a prvalue
@@ -65,6 +68,7 @@ struct LightSetup {
   // Starts a set-up: clears the flags (the cap and cone are written where they are used).
   void begin() {
     ready = true, usable = false, weight = 0, configuration = -1, cone = false, inside = false;
+    deferred = false;
   }
   // Set by the integrator's cache: the normal the set-up was built for.
   bool built = false;
@@ -74,8 +78,11 @@ struct LightSetup {
 class Light {
 public:
   virtual ~Light() = default;
-  // Fills *s for shading point sp. `need_weight`: also the irradiance weight.
+  // Fills *s for shading point sp. `need_weight`: also the irradiance weight; then the light
+  // may leave the set-up deferred (LightSetup::deferred), its weight known.
   virtual void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const = 0;
+  // Finishes a deferred set-up (the same shading point), so that sample() and pdf() can use it.
+  virtual void complete(const ShadingPoint&, LightSetup*) const {}
   // Draws a direction; false if nothing (then the sample contributes 0).
   virtual bool sample(const ShadingPoint& sp, const LightSetup& s, Vec2<double> u,
                       LightSample* out) const = 0;

@@ -16,12 +16,11 @@ public:
     if (sp.shape == shape_index_) return; // a convex light does not light itself
     const V3 c = shape_.center;
     const double r = shape_.radius;
-    auto make_cap = [&] {
-      return ProjectedCap<double>::sphere(to_core(c), r, to_core(sp.o), to_core(sp.n), map_);
-    };
+    auto make = [&] { return make_cap(sp); };
     if (map_ != Map::cone) {
+      if (need_weight && weigh_from_outside(sp, s)) return;
       // the core's own set-up, which finds inside or outside itself (inside: the hemisphere)
-      s->build_cap(make_cap);
+      s->build_cap(make);
       s->inside = s->cap.configuration() == Configuration::inside;
       if (faces(s->inside))
         finish_projected(need_weight, s);
@@ -37,13 +36,13 @@ public:
       return;
     }
     if (s->inside) { // the hemisphere, from the core
-      s->build_cap(make_cap);
+      s->build_cap(make);
       finish_projected(need_weight, s);
       return;
     }
     // the cone's: its axis and 1 - cos(alpha), nothing the projected maps would use
     const double sin_a = r / d, cos_a = std::sqrt((d - r) * (d + r)) / d;
-    prepare_cap(sp, v / d, sin_a, sin_a * sin_a / (1 + cos_a), need_weight, make_cap, s);
+    prepare_cap(sp, v / d, sin_a, sin_a * sin_a / (1 + cos_a), need_weight, s);
   }
 
   bool sample(const ShadingPoint& sp, const LightSetup& s, Vec2<double> u,
@@ -67,6 +66,19 @@ public:
   }
 
 private:
+  ProjectedCap<double> make_cap(const ShadingPoint& sp) const override {
+    return ProjectedCap<double>::sphere(to_core(shape_.center), shape_.radius, to_core(sp.o),
+                                        to_core(sp.n), map_);
+  }
+
+  // The irradiance weight of a fully visible sphere seen from outside, before any cap.
+  bool weigh_from_outside(const ShadingPoint& sp, LightSetup* s) const {
+    const V3 v = shape_.center - sp.o;
+    const double d = length(v), r = shape_.radius;
+    if (!(d > r) || !faces(false)) return false;
+    return weigh_fully_visible(r / d, dot(v, sp.n) / d, s);
+  }
+
   // From outside, the first hit is on the outward-facing side; from inside, the inward.
   bool faces(bool inside) const { return inside == shape_.flip_normals; }
 

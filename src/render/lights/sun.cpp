@@ -17,10 +17,7 @@ public:
 
   void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const override {
     s->begin();
-    auto make_cap = [&] {
-      return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map_);
-    };
-    prepare_cap(sp, to_light_, sin_alpha_, one_minus_cos_, need_weight, make_cap, s);
+    prepare_cap(sp, to_light_, sin_alpha_, one_minus_cos_, need_weight, s);
   }
 
   bool sample(const ShadingPoint&, const LightSetup& s, Vec2<double> u,
@@ -47,6 +44,10 @@ public:
   bool normal_only() const override { return true; }
 
 private:
+  ProjectedCap<double> make_cap(const ShadingPoint& sp) const override {
+    return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map_);
+  }
+
   V3 to_light_;
   double alpha_, sin_alpha_, one_minus_cos_;
   Rgb irradiance_;
