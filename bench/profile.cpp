@@ -5,6 +5,9 @@
 //       with callgrind instrumentation switched on around the loop only:
 //         valgrind --tool=callgrind --instr-atstart=no nusselt_bench_profile run radial mix float
 //       instructions per sample = Ir / N. Also prints the mean Newton iterations.
+//   nusselt_bench_profile setup <strategy> <class> <float|double> [N]
+//       the same for the Setup/<cone|radial|parallel> loop (set-up only; radial = every
+//       field, as Setup/projected).
 //   nusselt_bench_profile iterations [G]
 //       Newton iterations of the inversions over a dense sweep: every class's 4096 table
 //       configurations (local set-up and world set-up) times a G x G grid of (s, t) (default
@@ -46,6 +49,28 @@ NUSSELT_NOINLINE double timed_loop(const std::vector<Light<T>>& table,
   return sink;
 }
 
+// The set-up alone, as nusselt_bench's Setup/ loop: the cone's, or the projected cap's for
+// the given map (radial: every field; parallel: without the radial map's own).
+template <Strategy S, class T>
+NUSSELT_NOINLINE double timed_setup_loop(const std::vector<Light<T>>& table, long n) {
+  const Scene<T> sc;
+  double sink = 0;
+  size_t i = 0;
+  CALLGRIND_START_INSTRUMENTATION;
+  for (long k = 0; k < n; ++k) {
+    if (S == Strategy::cone) {
+      const ConeSetup<T> cs = cone_setup(table[i], sc);
+      sink += double(cs.omc) + double(cs.b1.x);
+    } else {
+      const ProjectedCap<T> cap = cap_setup(table[i], sc, strategy_map(S));
+      sink += double(cap.projected_solid_angle()) + cap.frame().x.x;
+    }
+    if (++i == table.size()) i = 0;
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  return sink;
+}
+
 // Mean Newton iterations of the same workload (not instrumented).
 template <class T>
 NUSSELT_NOINLINE double mean_iterations(const std::vector<Light<T>>& table,
@@ -74,6 +99,17 @@ int run(Strategy s, Class c, long n) {
   std::printf("%s/%s/%s: %ld samples, checksum %.17g, mean Newton iterations %.4f\n",
               strategy_name(s), class_name(c), sizeof(T) == 4 ? "float" : "double", n, sink,
               mean_iterations(table, u, s, n));
+  return 0;
+}
+
+template <class T>
+int setup(Strategy s, Class c, long n) {
+  const std::vector<Light<T>> table = light_table<T>(c);
+  const double sink = s == Strategy::cone       ? timed_setup_loop<Strategy::cone>(table, n)
+                      : s == Strategy::parallel ? timed_setup_loop<Strategy::parallel>(table, n)
+                                                : timed_setup_loop<Strategy::radial>(table, n);
+  std::printf("setup %s/%s/%s: %ld set-ups, checksum %.17g\n", strategy_name(s), class_name(c),
+              sizeof(T) == 4 ? "float" : "double", n, sink);
   return 0;
 }
 
@@ -152,20 +188,26 @@ void sweep(int g) {
 
 int usage() {
   std::fprintf(stderr, "usage: nusselt_bench_profile run <cone|parallel|radial> <class> "
-                       "<float|double> [N]\n       nusselt_bench_profile iterations [G]\n");
+                       "<float|double> [N]\n       nusselt_bench_profile setup "
+                       "<cone|parallel|radial> <class> <float|double> [N]\n"
+                       "       nusselt_bench_profile iterations [G]\n");
   return 2;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 2 && std::strcmp(argv[1], "run") == 0 && argc >= 5) {
-    Strategy s;
-    Class c;
+  const bool is_run = argc >= 2 && std::strcmp(argv[1], "run") == 0;
+  if ((is_run || (argc >= 2 && std::strcmp(argv[1], "setup") == 0)) && argc >= 5) {
+    Strategy s = Strategy::cone;
+    Class c = Class::ellipse;
     if (!parse_strategy(argv[2], &s) || !parse_class(argv[3], &c)) return usage();
     const long n = argc >= 6 ? std::atol(argv[5]) : 100000;
-    if (std::strcmp(argv[4], "float") == 0) return run<float>(s, c, n);
-    if (std::strcmp(argv[4], "double") == 0) return run<double>(s, c, n);
+    if (n <= 0) return usage();
+    if (std::strcmp(argv[4], "float") == 0)
+      return is_run ? run<float>(s, c, n) : setup<float>(s, c, n);
+    if (std::strcmp(argv[4], "double") == 0)
+      return is_run ? run<double>(s, c, n) : setup<double>(s, c, n);
     return usage();
   }
   if (argc >= 2 && std::strcmp(argv[1], "iterations") == 0) {
