@@ -11,7 +11,7 @@ endif()
 # Callgrind driver and Newton-iteration sweep (needs only valgrind's header).
 find_path(NUSSELT_VALGRIND_INCLUDE valgrind/callgrind.h)
 if(NUSSELT_VALGRIND_INCLUDE)
-  add_executable(nusselt_bench_profile profile.cpp)
+  add_executable(nusselt_bench_profile profile.cpp profile_setup.cpp)
   target_include_directories(nusselt_bench_profile PRIVATE ${NUSSELT_VALGRIND_INCLUDE})
   target_link_libraries(nusselt_bench_profile PRIVATE nusselt::core nusselt::common
     nusselt_warnings)

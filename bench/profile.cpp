@@ -24,6 +24,10 @@
 
 #include "bench_cases.h"
 
+// The Setup/ loop under callgrind (profile_setup.cpp: a translation unit of its own, so
+// that its uses of the set-up do not move GCC's inlining of the Sample loop here).
+int profile_setup(nusselt::bench::Strategy s, nusselt::bench::Class c, bool is_float, long n);
+
 namespace {
 
 using namespace nusselt;
@@ -44,28 +48,6 @@ NUSSELT_NOINLINE double timed_loop(const std::vector<Light<T>>& table,
     sink += double(d.direction.x) + double(d.pdf);
     if (++i == table.size()) i = 0;
     if (++j == u.size()) j = 0;
-  }
-  CALLGRIND_STOP_INSTRUMENTATION;
-  return sink;
-}
-
-// The set-up alone, as nusselt_bench's Setup/ loop: the cone's, or the projected cap's for
-// the given map (radial: every field; parallel: without the radial map's own).
-template <Strategy S, class T>
-NUSSELT_NOINLINE double timed_setup_loop(const std::vector<Light<T>>& table, long n) {
-  const Scene<T> sc;
-  double sink = 0;
-  size_t i = 0;
-  CALLGRIND_START_INSTRUMENTATION;
-  for (long k = 0; k < n; ++k) {
-    if (S == Strategy::cone) {
-      const ConeSetup<T> cs = cone_setup(table[i], sc);
-      sink += double(cs.omc) + double(cs.b1.x);
-    } else {
-      const ProjectedCap<T> cap = cap_setup(table[i], sc, strategy_map(S));
-      sink += double(cap.projected_solid_angle()) + cap.frame().x.x;
-    }
-    if (++i == table.size()) i = 0;
   }
   CALLGRIND_STOP_INSTRUMENTATION;
   return sink;
@@ -99,17 +81,6 @@ int run(Strategy s, Class c, long n) {
   std::printf("%s/%s/%s: %ld samples, checksum %.17g, mean Newton iterations %.4f\n",
               strategy_name(s), class_name(c), sizeof(T) == 4 ? "float" : "double", n, sink,
               mean_iterations(table, u, s, n));
-  return 0;
-}
-
-template <class T>
-int setup(Strategy s, Class c, long n) {
-  const std::vector<Light<T>> table = light_table<T>(c);
-  const double sink = s == Strategy::cone       ? timed_setup_loop<Strategy::cone>(table, n)
-                      : s == Strategy::parallel ? timed_setup_loop<Strategy::parallel>(table, n)
-                                                : timed_setup_loop<Strategy::radial>(table, n);
-  std::printf("setup %s/%s/%s: %ld set-ups, checksum %.17g\n", strategy_name(s), class_name(c),
-              sizeof(T) == 4 ? "float" : "double", n, sink);
   return 0;
 }
 
@@ -204,11 +175,10 @@ int main(int argc, char** argv) {
     if (!parse_strategy(argv[2], &s) || !parse_class(argv[3], &c)) return usage();
     const long n = argc >= 6 ? std::atol(argv[5]) : 100000;
     if (n <= 0) return usage();
-    if (std::strcmp(argv[4], "float") == 0)
-      return is_run ? run<float>(s, c, n) : setup<float>(s, c, n);
-    if (std::strcmp(argv[4], "double") == 0)
-      return is_run ? run<double>(s, c, n) : setup<double>(s, c, n);
-    return usage();
+    const bool is_float = std::strcmp(argv[4], "float") == 0;
+    if (!is_float && std::strcmp(argv[4], "double") != 0) return usage();
+    if (!is_run) return profile_setup(s, c, is_float, n);
+    return is_float ? run<float>(s, c, n) : run<double>(s, c, n);
   }
   if (argc >= 2 && std::strcmp(argv[1], "iterations") == 0) {
     const int g = argc >= 3 ? std::atoi(argv[2]) : 33;

@@ -28,6 +28,15 @@ double rel_ulps(double got, q ref) {
   return ref == 0 ? 1e300 : double(err / fabsq(ref)) / 2.220446049250313e-16;
 }
 
+// The parallel map's band angle phi for t, as the map finds it (its sweep target and band
+// solve), in 113 bits from the (sin, cos) pair it returns.
+q parallel_band_angle(const CapGeometry& g, double t) {
+  const detail::SweepTarget target = detail::sweep_target(g, t);
+  int it = 0;
+  const detail::BandAngle b = detail::band_angle(g, target.area, target.u_comp, &it);
+  return atan2q(q(b.sin_phi), q(b.cos_phi));
+}
+
 struct Worst {
   double z2 = 0, dx = 0, y = 0;
 };
@@ -113,10 +122,7 @@ TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
         c.alpha, c.beta,
         [](const CapGeometry& g, double s, double t) { return parallel_map(g, s, t); },
         [&](const CapGeometry& g, double s, double t, q* dx, q* y) {
-          const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
-          const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
-          const detail::BandAngle b = detail::solve_ellipse_band(2 * area / (g.ax * g.ay), m);
-          const q phi = atan2q(q(b.sin_phi), q(b.cos_phi));
+          const q phi = parallel_band_angle(g, t);
           *dx = (2 * q(s) - 1) * sa * fabsq(sb) * cosq(phi), *y = sa * sinq(phi);
         });
     SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
@@ -169,10 +175,7 @@ TEST(Heights, ParallelUpperBandHeightIsBackwardExact) {
       for (double t : ts) {
         const double area = std::fabs(2 * t - 1) * (g.projected_solid_angle / 2);
         if (!(t <= 1) || !(area > g.parallel_switch)) continue;
-        const double c2 = 2 * (area - g.half_lune) / (g.ax * g.ay);
-        const double m = g.projected_solid_angle * (2 * std::min(t, 1 - t)) / (g.ax * g.ay);
-        const detail::BandAngle b = detail::solve_ellipse_band(c2, m);
-        const q cp = cosq(atan2q(q(b.sin_phi), q(b.cos_phi))), w = 2 * q(s) - 1;
+        const q cp = cosq(parallel_band_angle(g, t)), w = 2 * q(s) - 1;
         q t1_lo = 1e300, t1_hi = -1, k_lo = 1e300, k_hi = -1e300, z2 = 0;
         for (int i = -1; i <= 1; ++i)
           for (int j = -1; j <= 1; ++j) {

@@ -158,18 +158,6 @@ NUSSELT_HOST_DEVICE inline double ellipse_half_width(const CapGeometry& g, doubl
   return g.abs_sin_beta * ::sqrt(detail::max_of(0.0, d2));
 }
 
-// Gap between the ellipse's right arc and the unit circle at height y (the lune width when
-// y <= yl). (sqrt(1-y^2) - xe)^2 - x_ell(y)^2 is the perfect square (cos(beta) c - cos(alpha))^2,
-// c = sqrt(1 - y^2), zero at the tangency height yl; with cos(b) c - cos(a) =
-// cos(b) (yl^2 - y^2) / (c + xl):
-//   w = cos^2(beta) (yl - y)^2 (yl + y)^2 / ((c + xl)^2 (c - xe + x_ell(y)))
-// Every factor is positive: exact up to the cusp, where the difference of the two curves
-// would leave only rounding noise (and a height z = sqrt(2 w) of sqrt(noise)).
-// Ellipse case (beta >= alpha, c < xl): the same square, with cos(a) - cos(b) c written as
-// a sum of non-negative terms.
-// half = x_ell(y) and c = sqrt(1 - y^2) are passed by callers that know them more exactly
-// than a rounded y tells (near the top of a large ellipse, y -> 1).
-// yl2_minus_y2 = yl^2 - y^2, passed where the caller has it without cancellation.
 // cos(alpha) - cos(beta) >= 0 of a whole ellipse (beta >= alpha), without cancellation:
 // (cos^2 a - cos^2 b) / (cos a + cos b) = sin(b - a) sin(b + a) / (cos a + cos b), every
 // factor from the set-up's sines and cosines (sin(a - b) = 0: cos a = cos b, also where
@@ -182,6 +170,18 @@ NUSSELT_HOST_DEVICE inline double cos_alpha_minus_cos_beta(const CapGeometry& g)
                    : 0;
 }
 
+// Gap between the ellipse's right arc and the unit circle at height y (the lune width when
+// y <= yl). (sqrt(1-y^2) - xe)^2 - x_ell(y)^2 is the perfect square (cos(beta) c - cos(alpha))^2,
+// c = sqrt(1 - y^2), zero at the tangency height yl; with cos(b) c - cos(a) =
+// cos(b) (yl^2 - y^2) / (c + xl):
+//   w = cos^2(beta) (yl - y)^2 (yl + y)^2 / ((c + xl)^2 (c - xe + x_ell(y)))
+// Every factor is positive: exact up to the cusp, where the difference of the two curves
+// would leave only rounding noise (and a height z = sqrt(2 w) of sqrt(noise)).
+// Ellipse case (beta >= alpha, c < xl): the same square, with cos(a) - cos(b) c written as
+// a sum of non-negative terms.
+// half = x_ell(y) and c = sqrt(1 - y^2) are passed by callers that know them more exactly
+// than a rounded y tells (near the top of a large ellipse, y -> 1).
+// yl2_minus_y2 = yl^2 - y^2, passed where the caller has it without cancellation.
 NUSSELT_HOST_DEVICE inline double ellipse_circle_gap(const CapGeometry& g, double y, double half,
                                                      double c, double yl2_minus_y2) {
   const double to_circle = g.eps - y * y / (1 + c); // c - xe

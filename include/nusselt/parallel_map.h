@@ -95,35 +95,42 @@ NUSSELT_HOST_DEVICE inline BandAngle band_angle(const CapGeometry& g, double are
   return b;
 }
 
-// The whole ellipse (a fully visible cap; the hemisphere seen from inside). The point at
-// chord position w = 2s - 1 and band angle phi, dx = w ax cos(phi), y = ay sin(phi), lies at
-// scaled radius rho and angle tp with rho cos tp = w cos(phi), 1 - rho^2 = 4 s (1 - s) cos^2(phi),
-// so its height is the radial map's sum of squares (whole_ellipse_height2) with
-// 1 - w cos(phi) = (1 - cos(phi)) + 2 (1 - s) cos(phi): no square root or division after
-// the band angle (the chord's gaps to the circle need three).
+// The point of a chord across the whole ellipse at band angle phi and position w = 2s - 1:
+// dx = w ax cos(phi), y = ay sin(phi), at scaled radius rho and angle tp about the centre
+// with rho cos tp = w cos(phi) and 1 - rho^2 = 4 s (1 - s) cos^2(phi); its height is the sum
+// of two squares (ellipse_height2) given k, the height of the rim plane's point, which each
+// configuration writes in its own cancellation-free form.
+NUSSELT_HOST_DEVICE inline PlanePoint band_point(const CapGeometry& g, double s, const BandAngle& b,
+                                                 double k) {
+  const double one_minus_rho2 = 4 * (s * (1 - s)) * (b.cos_phi * b.cos_phi);
+  return {(2 * s - 1) * (g.ax * b.cos_phi), g.ay * b.sin_phi,
+          ellipse_height2(g, one_minus_rho2, k)};
+}
+
+// The whole ellipse (a fully visible cap; the hemisphere seen from inside): k as
+// sin(b - a) + sin(a) cos(b) (1 - w cos(phi)) with 1 - w cos(phi) = (1 - cos(phi)) +
+// 2 (1 - s) cos(phi), every term >= 0 (whole_ellipse_rim_height): no square root or division
+// after the band angle (the chord's gaps to the circle need three).
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_whole_ellipse(const CapGeometry& g, double s,
                                                              double area, double u_comp, int* it) {
   const BandAngle b = band_angle(g, area, u_comp, it);
-  const double one_minus_rho2 = 4 * (s * (1 - s)) * (b.cos_phi * b.cos_phi);
-  return {(2 * s - 1) * (g.ax * b.cos_phi), g.ay * b.sin_phi,
-          whole_ellipse_height2(g, one_minus_rho2, b.one_minus_cos_phi + 2 * (1 - s) * b.cos_phi)};
+  return band_point(g, s, b,
+                    whole_ellipse_rim_height(g, b.one_minus_cos_phi + 2 * (1 - s) * b.cos_phi));
 }
 
 // Upper band of the ellipse+lune, above y = yl, where the sweep area is 2 ApE(y) + L and the
-// chord spans the whole ellipse. The height is the same sum of two squares as the whole
-// ellipse's, with k = cos(a) sin(b) - w sin(a) cos(b) cos(phi) as a difference: sin(b - a) < 0
-// here would make the whole ellipse's form cancel wherever sin(a) cos(b) (1 - w cos(phi)) is
-// near sin(a - b) (at small beta, the whole band), while this difference cancels only where k
-// itself vanishes, at the tangency point (xl, yl), an inherent zero of z^2. The product of
-// the chord's gaps to the circle it replaces lost up to 3.4e5 ulps there beyond what the
-// cap's angles determine (tests/test_heights.cpp, ParallelUpperBandHeightIsBackwardExact).
+// chord spans the whole ellipse: k = cos(a) sin(b) - w sin(a) cos(b) cos(phi) as a
+// difference. sin(b - a) < 0 here would make the whole ellipse's form cancel wherever
+// sin(a) cos(b) (1 - w cos(phi)) is near sin(a - b) (at small beta, the whole band), while
+// this difference cancels only where k itself vanishes, at the tangency point (xl, yl), an
+// inherent zero of z^2. The product of the chord's gaps to the circle it replaces lost up to
+// 3.4e5 ulps there beyond what the cap's angles determine (tests/test_heights.cpp,
+// ParallelUpperBandHeightIsBackwardExact).
 NUSSELT_HOST_DEVICE inline PlanePoint parallel_ellipse_band(const CapGeometry& g, double s,
                                                             double area, double u_comp, int* it) {
   const BandAngle b = band_angle(g, area, u_comp, it);
-  const double w = 2 * s - 1;
-  const double k = g.cos_alpha * g.sin_beta - w * (g.sin_alpha * g.cos_beta) * b.cos_phi;
-  const double one_minus_rho2 = 4 * (s * (1 - s)) * (b.cos_phi * b.cos_phi);
-  return {w * (g.ax * b.cos_phi), g.ay * b.sin_phi, ellipse_height2(g, one_minus_rho2, k)};
+  return band_point(
+      g, s, b, g.cos_alpha * g.sin_beta - (2 * s - 1) * (g.sin_alpha * g.cos_beta) * b.cos_phi);
 }
 
 // Ellipse+lune below y = yl: chord from the ellipse's left arc to the circle.

@@ -44,10 +44,14 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double ellipse_height2(const CapGeometry& g,
   return g.sin_alpha * g.sin_alpha * one_minus_rho2 + k * k;
 }
 
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double whole_ellipse_rim_height(const CapGeometry& g,
+                                                                   double one_minus_rho_cos) {
+  return g.sin_alpha * g.cos_beta * one_minus_rho_cos - g.sin_alpha_minus_abs_beta;
+}
+
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double
 whole_ellipse_height2(const CapGeometry& g, double one_minus_rho2, double one_minus_rho_cos) {
-  return ellipse_height2(g, one_minus_rho2,
-                         g.sin_alpha * g.cos_beta * one_minus_rho_cos - g.sin_alpha_minus_abs_beta);
+  return ellipse_height2(g, one_minus_rho2, whole_ellipse_rim_height(g, one_minus_rho_cos));
 }
 
 // Both maps sweep the upper half (y >= 0) and mirror it for t < 1/2: u = |2t - 1| picks

@@ -10,7 +10,7 @@ class CapLight : public Light {
 public:
   void complete(const ShadingPoint& sp, LightSetup* s) const final {
     if (!s->deferred) return;
-    s->build_cap([&] { return make_cap(sp); });
+    build(sp, s);
     s->deferred = false;
     s->usable = !s->cap.empty();
   }
@@ -21,6 +21,10 @@ protected:
   // The light's projected cap seen from sp, set up for the map in use (Map::cone: the
   // geometry without the radial map's own fields, for F).
   virtual ProjectedCap<double> make_cap(const ShadingPoint& sp) const = 0;
+  // Builds it in s (in place: LightSetup::build_cap).
+  void build(const ShadingPoint& sp, LightSetup* s) const {
+    s->build_cap([&] { return make_cap(sp); });
+  }
 
   // Irradiance selection asks every light for its weight mean(Le) F at every shading point
   // and samples one of them. A fully visible cap's F is its ellipse's area,
@@ -57,14 +61,14 @@ protected:
                              : s->usable     ? Configuration::lune
                                              : Configuration::invisible);
       if (need_weight && s->usable && !weigh_fully_visible(sin_alpha, sb, s)) {
-        s->build_cap([&] { return make_cap(sp); });
+        build(sp, s);
         s->weight = mean(Le_) * s->cap.projected_solid_angle();
       }
       return;
     }
     s->cone = false;
     if (need_weight && weigh_fully_visible(sin_alpha, sb, s)) return;
-    s->build_cap([&] { return make_cap(sp); });
+    build(sp, s);
     finish_projected(need_weight, s);
   }
   // A set-up whose cap is already built (and sampled with the map in use).

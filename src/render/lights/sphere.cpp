@@ -16,11 +16,10 @@ public:
     if (sp.shape == shape_index_) return; // a convex light does not light itself
     const V3 c = shape_.center;
     const double r = shape_.radius;
-    auto make = [&] { return make_cap(sp); };
     if (map_ != Map::cone) {
       if (need_weight && weigh_from_outside(sp, s)) return;
       // the core's own set-up, which finds inside or outside itself (inside: the hemisphere)
-      s->build_cap(make);
+      build(sp, s);
       s->inside = s->cap.configuration() == Configuration::inside;
       if (faces(s->inside))
         finish_projected(need_weight, s);
@@ -36,7 +35,7 @@ public:
       return;
     }
     if (s->inside) { // the hemisphere, from the core
-      s->build_cap(make);
+      build(sp, s);
       finish_projected(need_weight, s);
       return;
     }
