@@ -367,6 +367,38 @@ TEST(MapsRegression, AdversarialInputs) {
   EXPECT_NEAR(length(w.frame().z), 1.0, 1e-15);
 }
 
+// Every plane point lifts onto the unit sphere before the final normalisation: the
+// squared length x^2 + y^2 + z^2 of what the maps compute is 1 to a few ulps. The
+// direction's normalisation relies on it (detail::near_unit_inverse_length: within 2^-30),
+// and a point off the sphere is a wrong point, not a rounding to hide: the radial lune of a
+// thin ellipse whose ax underflowed to 0 put its cusp ray's points at the ellipse centre
+// with z = 0 (off by 2^-16), which the old normalisation turned into a horizon direction.
+TEST(Maps, PlanePointsLieOnTheUnitSphere) {
+  std::vector<CapCase> cases = cap_cases();
+  const double tiny = 0x0.0000000000001p-1022; // beta's whose ellipse width underflows
+  for (double a : {0.3, 0x1.30be0ded288ccp-8, 0x1.fffffffffffffp-2, 1.5})
+    for (double b : {tiny, -tiny, 0.0, -0.0, 1e-300, -1e-300}) cases.push_back({"thin", a, b});
+  double worst = 0;
+  for (const CapCase& c : cases) {
+    Status st;
+    const CapGeometry g = make_cap_geometry(c.alpha, c.beta, &st);
+    ASSERT_EQ(st, Status::ok) << c.name;
+    for (Map m : kProjectedMaps) {
+      for (const Vec2<double>& u : edge_grid()) {
+        int it = 0;
+        const PlanePoint p =
+            m == Map::radial ? radial_map(g, u.x, u.y, &it) : parallel_map(g, u.x, u.y, &it);
+        const double x = g.xe + p.dx, l2 = x * x + p.y * p.y + std::fmax(0.0, p.z2);
+        const double off = std::fabs(l2 - 1) / eps<double>();
+        worst = std::fmax(worst, off);
+        ASSERT_LE(off, 16) << case_label(c, m, "double") << " beta=" << c.beta << " u=(" << u.x
+                           << ", " << u.y << ") point (" << x << ", " << p.y << ", " << p.z2 << ")";
+      }
+    }
+  }
+  std::printf("[ measured ] |x^2 + y^2 + z^2 - 1| <= %.2f ulps\n", worst);
+}
+
 // Inverse cases found by `nusselt selftest`: near cusps, on thin ellipses (|beta| ~ 1e-30,
 // even denormal) and on a zero-width chord, u is not determined by the direction, or a
 // rounded direction lies just outside the region; the inverse must still return a

@@ -289,6 +289,43 @@ TEST(World, TangencyPointIsOnTheUnitCircle) {
   }
 }
 
+// The set-up's (sin, cos) pairs of alpha and beta are put on the unit circle by the linear
+// correction 1.5 - l2/2 (detail::near_unit_inverse_length), exact only where the pair came in
+// within 2^-30 of unit length: after it they are unit to 4 ulps of 1 (the correction's
+// rounding, the products' two and the 1.5 ulps by which cos^2(alpha), computed beside the
+// square root, differs from the square of cos(alpha)), at every scale, for tiny gaps d - r,
+// caps centred on or tangent to the normal, and in float. Measured: 2.27.
+TEST(World, SinesAndCosinesAreOnTheUnitCircle) {
+  nusselt::Pcg32 rng(17);
+  double worst = 0;
+  auto check = [&](const CapGeometry& g, const char* what) {
+    if (!g.visible() || g.config == Configuration::inside) return;
+    using L = long double; // the check's own roundings far below the ulps it measures
+    const double ea =
+        double(std::fabs(L(g.sin_alpha) * g.sin_alpha + L(g.cos_alpha) * g.cos_alpha - 1));
+    const double eb =
+        double(std::fabs(L(g.sin_beta) * g.sin_beta + L(g.cos_beta) * g.cos_beta - 1));
+    worst = std::fmax(worst, std::fmax(ea, eb) / 0x1p-52);
+    ASSERT_LE(std::fmax(ea, eb), 4 * 0x1p-52)
+        << what << " alpha=" << g.alpha() << " beta=" << g.beta();
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const V n = random_unit(rng), dir = random_unit(rng);
+    const double scale = std::ldexp(1.0, int(rng.next_u32() % 1200) - 600);
+    const double gap = std::ldexp(1.0, -int(rng.next_u32() % 52)); // r = (1 - gap) d
+    const V c = scale * dir;
+    const V nn = i % 3 == 0 ? n : i % 3 == 1 ? dir : dir + 1e-9 * n; // on and near the normal
+    check(ProjectedCap<double>::sphere(c, (1 - gap) * length(c), {0, 0, 0}, nn).geometry(),
+          "sphere");
+    check(ProjectedCap<double>::distant(dir, kHalfPi * rng.next_double(), nn).geometry(),
+          "distant");
+    const auto f = ProjectedCap<float>::sphere(vec_cast<float>(c), float((1 - gap) * length(c)),
+                                               {0, 0, 0}, vec_cast<float>(nn));
+    check(f.geometry(), "float sphere");
+  }
+  std::printf("[ measured ] |sin^2 + cos^2 - 1| <= %.2f ulps of 1\n", worst);
+}
+
 // Found by fuzz_core: a light exactly on the normal has cos(beta) = 0 in its set-up, not
 // cos(double(pi/2)) = 6e-17, which moved caps below 1e-16 rad off their centre.
 TEST(World, TinyCapOnTheNormalStaysOnItsCentre) {

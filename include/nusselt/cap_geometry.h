@@ -295,9 +295,11 @@ NUSSELT_HOST_DEVICE inline CircleRadii circle_radii(const CapGeometry& g, double
 // Distance from the ellipse centre to the ellipse along angle theta:
 // r_e = ax / sqrt(cos^2 + sin^2(beta) sin^2).
 // Scaled by the larger of |cos| and |sin(beta) sin| where both are tiny (a ray near the
-// vertical of an ellipse thinner than 1e-150): the squares would underflow.
+// vertical of an ellipse thinner than 1e-150, or one whose ax underflowed to 0: the ray
+// along its vertical still meets it at ay): the squares would underflow.
 NUSSELT_HOST_DEVICE inline double ellipse_radius(const CapGeometry& g, double sin_t, double cos_t) {
-  if (g.ax == 0) return 0; // beta = 0: the ellipse is a segment
+  // beta = 0: the ellipse is the segment |y| <= ay, met by the vertical ray only
+  if (g.abs_sin_beta == 0) return cos_t == 0 ? g.ay : 0;
   const double c = ::fabs(cos_t), b = g.abs_sin_beta * ::fabs(sin_t);
   const double m = max_of(c, b);
   if (m >= 0x1p-500) return g.ax / ::sqrt(c * c + b * b);

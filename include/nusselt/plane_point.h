@@ -115,7 +115,7 @@ NUSSELT_HOST_DEVICE inline Vec3<double> plane_to_direction(const CapGeometry& g,
   const double x = g.xe + p.dx;
   const double z2 = detail::max_of(0.0, p.z2); // z2 >= 0 up to rounding
   // the length from z2, not z: the correction is computed beside the square root
-  const double z = ::sqrt(z2), inv = detail::inverse_length(x * x + p.y * p.y + z2);
+  const double z = ::sqrt(z2), inv = detail::near_unit_inverse_length(x * x + p.y * p.y + z2);
   return {x * inv, p.y * inv, z * inv};
 }
 

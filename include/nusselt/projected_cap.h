@@ -340,9 +340,9 @@ private:
     }
     frame_.y = cross(n, frame_.x);
     // (sin, cos) of beta and of alpha normalised to the unit circle (both are unit to a few
-    // ulps: inverse_length's series, no square root)
-    const double nb = detail::inverse_length(sb0 * sb0 + cb2); // cb2 = cb0^2 to rounding
-    const double na = detail::inverse_length(sa * sa + ca2);
+    // ulps: near_unit_inverse_length, no square root and no test)
+    const double nb = detail::near_unit_inverse_length(sb0 * sb0 + cb2); // cb2 = cb0^2, rounded
+    const double na = detail::near_unit_inverse_length(sa * sa + ca2);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
                                nullptr, radial);

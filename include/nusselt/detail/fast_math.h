@@ -234,6 +234,14 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double inverse_length(double l2) {
   return ::fabs(d) <= 0x1p-20 ? 1 + d * (-0.5 + 0.375 * d) : 1 / ::sqrt(l2);
 }
 
+// 1 / sqrt(l2) for l2 = 1 + d known to lie within 2^-30 of 1: the pairs (sin, cos) and the
+// lifted plane points, whose squared lengths are 1 up to a few ulps of their own roundings
+// (docs/numerics.md). 1 - d/2 = 1.5 - l2/2 (l2/2 exact, one rounding); the series' next
+// term 3 d^2/8 is below 2^-61: within 0.5 ulp with no test, no branch and two operations.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double near_unit_inverse_length(double l2) {
+  return 1.5 - 0.5 * l2;
+}
+
 // asin(x) for |x| <= 1 (NaN otherwise) as atan2(x, sqrt((1 - x)(1 + x))): 1 - x is exact
 // where x -> 1.
 NUSSELT_HOST_DEVICE inline double arcsin(double x) {
