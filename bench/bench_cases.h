@@ -16,18 +16,22 @@
 namespace nusselt {
 namespace bench {
 
-enum class Strategy { cone, parallel, radial };
+enum class Strategy { cone, parallel, radial, hybrid };
 enum class Class { ellipse, ellipse_lune, lune, sun_full, sun_horizon, large, mix };
 
-constexpr Strategy kStrategies[] = {Strategy::cone, Strategy::parallel, Strategy::radial};
+constexpr Strategy kStrategies[] = {Strategy::cone, Strategy::parallel, Strategy::radial,
+                                    Strategy::hybrid};
 constexpr Class kClasses[] = {Class::ellipse,     Class::ellipse_lune, Class::lune, Class::sun_full,
                               Class::sun_horizon, Class::large,        Class::mix};
 
-inline const char* strategy_name(Strategy s) {
-  return s == Strategy::cone ? "cone" : s == Strategy::parallel ? "parallel" : "radial";
+constexpr Map strategy_map(Strategy s) {
+  return s == Strategy::cone       ? Map::cone
+         : s == Strategy::parallel ? Map::parallel
+         : s == Strategy::radial   ? Map::radial
+                                   : Map::hybrid;
 }
-inline Map strategy_map(Strategy s) {
-  return s == Strategy::cone ? Map::cone : s == Strategy::parallel ? Map::parallel : Map::radial;
+inline const char* strategy_name(Strategy s) {
+  return map_name(strategy_map(s));
 }
 inline const char* class_name(Class c) {
   switch (c) {
@@ -240,7 +244,7 @@ template <Strategy S, class T>
 inline DirectionSample<T> sample_once(const Light<T>& l, const Scene<T>& sc, Vec2<T> u,
                                       int* iterations = nullptr) {
   if (S == Strategy::cone) return cone_sample(cone_setup(l, sc), u);
-  constexpr Map map = S == Strategy::parallel ? Map::parallel : Map::radial;
+  constexpr Map map = strategy_map(S);
   return cap_setup(l, sc, map).sample(map, u, iterations);
 }
 

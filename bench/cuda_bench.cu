@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   std::printf("%-9s %-7s %14s %10s\n", "map", "type", "samples/s", "vs cone");
   for (int t = 0; t < 2; ++t) {
     double cone = 0;
-    for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+    for (Map m : kMaps) {
       const double r = t == 0 ? run<float>(m, threads, n, fixed, d_out)
                               : run<double>(m, threads, n, fixed, d_out);
       if (m == Map::cone) cone = r;

@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   NUSSELT_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
   std::printf("# %s: GPU vs CPU for %d inputs (issue-3 mix)\n", prop.name, n);
   bool ok = true;
-  for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+  for (Map m : kMaps) {
     ok = check<float>(m, n) && ok;
     ok = check<double>(m, n) && ok;
   }

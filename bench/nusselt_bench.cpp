@@ -108,7 +108,7 @@ void bm_map(benchmark::State& state, Class c) {
     }
   } else {
     std::vector<ProjectedCap<T>> caps;
-    const Map m = S == Strategy::parallel ? Map::parallel : Map::radial;
+    const Map m = strategy_map(S);
     for (const Light<T>& l : table) caps.push_back(cap_setup(l, sc, m));
     for (auto _ : state) {
       consume(caps[i].sample(m, u[j]));
@@ -144,6 +144,8 @@ void register_type() {
                                  bm_sample<Strategy::parallel, T>, c);
     benchmark::RegisterBenchmark(("Sample/radial/" + cls + "/" + type).c_str(),
                                  bm_sample<Strategy::radial, T>, c);
+    benchmark::RegisterBenchmark(("Sample/hybrid/" + cls + "/" + type).c_str(),
+                                 bm_sample<Strategy::hybrid, T>, c);
   }
   for (Class c : kClasses) {
     const std::string cls = class_name(c);
@@ -161,6 +163,8 @@ void register_type() {
                                  bm_map<Strategy::parallel, T>, c);
     benchmark::RegisterBenchmark(("Map/radial/" + cls + "/" + type).c_str(),
                                  bm_map<Strategy::radial, T>, c);
+    benchmark::RegisterBenchmark(("Map/hybrid/" + cls + "/" + type).c_str(),
+                                 bm_map<Strategy::hybrid, T>, c);
   }
   for (Class c : kClasses)
     benchmark::RegisterBenchmark(

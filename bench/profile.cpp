@@ -77,7 +77,8 @@ int run(Strategy s, Class c, long n) {
   const std::vector<Vec2<T>> u = u_table<T>();
   const double sink = s == Strategy::cone       ? timed_loop<Strategy::cone>(table, u, n)
                       : s == Strategy::parallel ? timed_loop<Strategy::parallel>(table, u, n)
-                                                : timed_loop<Strategy::radial>(table, u, n);
+                      : s == Strategy::radial   ? timed_loop<Strategy::radial>(table, u, n)
+                                                : timed_loop<Strategy::hybrid>(table, u, n);
   std::printf("%s/%s/%s: %ld samples, checksum %.17g, mean Newton iterations %.4f\n",
               strategy_name(s), class_name(c), sizeof(T) == 4 ? "float" : "double", n, sink,
               mean_iterations(table, u, s, n));
@@ -121,7 +122,7 @@ void sweep(int g) {
   const char* type = sizeof(T) == 4 ? "float" : "double";
   const std::vector<Vec2<T>> us = sweep_us<T>(g);
   const Scene<T> sc;
-  for (Strategy s : {Strategy::parallel, Strategy::radial}) {
+  for (Strategy s : {Strategy::parallel, Strategy::radial, Strategy::hybrid}) {
     const Map m = strategy_map(s);
     for (Class c : kClasses) {
       if (c == Class::mix) continue;
@@ -158,9 +159,9 @@ void sweep(int g) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: nusselt_bench_profile run <cone|parallel|radial> <class> "
+  std::fprintf(stderr, "usage: nusselt_bench_profile run <cone|parallel|radial|hybrid> <class> "
                        "<float|double> [N]\n       nusselt_bench_profile setup "
-                       "<cone|parallel|radial> <class> <float|double> [N]\n"
+                       "<cone|parallel|radial|hybrid> <class> <float|double> [N]\n"
                        "       nusselt_bench_profile iterations [G]\n");
   return 2;
 }

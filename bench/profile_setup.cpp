@@ -39,7 +39,8 @@ int setup(Strategy s, Class c, long n) {
   const std::vector<Light<T>> table = light_table<T>(c);
   const double sink = s == Strategy::cone       ? timed_setup_loop<Strategy::cone>(table, n)
                       : s == Strategy::parallel ? timed_setup_loop<Strategy::parallel>(table, n)
-                                                : timed_setup_loop<Strategy::radial>(table, n);
+                      : s == Strategy::radial   ? timed_setup_loop<Strategy::radial>(table, n)
+                                                : timed_setup_loop<Strategy::hybrid>(table, n);
   std::printf("setup %s/%s/%s: %ld set-ups, checksum %.17g\n", strategy_name(s), class_name(c),
               sizeof(T) == 4 ? "float" : "double", n, sink);
   return 0;

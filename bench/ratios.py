@@ -11,7 +11,7 @@ import argparse
 import json
 import sys
 
-STRATEGIES = ["cone", "parallel", "radial"]
+STRATEGIES = ["cone", "parallel", "radial", "hybrid"]
 CLASSES = ["ellipse", "ellipse_lune", "lune", "sun_full", "sun_horizon", "large", "mix"]
 TYPES = ["float", "double"]
 
@@ -56,7 +56,7 @@ def table(times, prefix, markdown):
                 rows.append(row)
     if not rows:
         return ""
-    head = ["class", "type", "cone ns", "parallel ns (ratio)", "radial ns (ratio)"]
+    head = ["class", "type", "cone ns", "parallel ns (ratio)", "radial ns (ratio)", "hybrid ns (ratio)"]
     if markdown:
         lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         lines += ["| " + " | ".join(r) + " |" for r in rows]

@@ -176,7 +176,7 @@ PYBIND11_MODULE(nusselt, m) {
                           std::to_string(NUSSELT_VERSION_PATCH);
   py::tuple maps(std::size(kMaps));
   for (size_t i = 0; i < std::size(kMaps); ++i) maps[i] = map_name(kMaps[i]);
-  m.attr("MAPS") = maps;                   // the core's list: ("cone", "parallel", "radial")
+  m.attr("MAPS") = maps; // the core's list: ("cone", "parallel", "radial", "hybrid")
   const py::object from_args = py::none(); // dtype=None: from the array arguments
 
   // Local frame: alpha = cap half-angle, beta = elevation of the cap centre.

@@ -171,7 +171,9 @@ TEST(Geometry, EverySetUpWritesEveryField) {
     // the world-space set-ups' form: sines and cosines, half-angle sines computed inside
     const double sa = std::sin(c.alpha), ca = std::cos(c.alpha);
     const double sb = std::sin(c.beta), cb = std::cos(c.beta);
-    for (bool radial : {true, false}) { // with and without the radial map's own fields
+    // with and without the radial map's own fields, and with the ellipse+lune's alone
+    for (detail::RadialFields radial : {detail::RadialFields::all, detail::RadialFields::none,
+                                        detail::RadialFields::ellipse_lune}) {
       expect_every_field_written(
           [&](CapGeometry& g) {
             detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),

@@ -147,7 +147,7 @@ TEST(Maps, JacobianEqualsProjectedSolidAngle) {
   for (const CapCase& c : cap_cases()) {
     const CapGeometry g = make_cap_geometry(c.alpha, c.beta);
     const double F = g.projected_solid_angle;
-    for (Map m : kProjectedMaps) {
+    for (Map m : kPlaneMaps) {
       auto map = [&](double s, double t) {
         return m == Map::parallel ? parallel_map(g, s, t) : radial_map(g, s, t);
       };
@@ -184,7 +184,7 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
   for (const CapCase& c : cap_cases()) {
     const CapGeometry g = make_cap_geometry(c.alpha, c.beta);
     const double size = g.ay; // region scale
-    for (Map m : kProjectedMaps) {
+    for (Map m : kPlaneMaps) {
       auto map = [&](const CapGeometry& gg, double s, double t) {
         return m == Map::parallel ? parallel_map(gg, s, t) : radial_map(gg, s, t);
       };
@@ -221,7 +221,7 @@ TEST(Maps, ContinuousAcrossSwitchesAndConfigurations) {
       const double d = 1e-12 * alpha;
       const CapGeometry lo = make_cap_geometry(alpha, b0 - d),
                         hi = make_cap_geometry(alpha, b0 + d);
-      for (Map m : kProjectedMaps)
+      for (Map m : kPlaneMaps)
         for (double s : {0.1, 0.5, 0.9})
           for (double t : {0.05, 0.3, 0.6, 0.95}) {
             const PlanePoint p = m == Map::parallel ? parallel_map(lo, s, t) : radial_map(lo, s, t);
@@ -367,6 +367,74 @@ TEST(MapsRegression, AdversarialInputs) {
   EXPECT_NEAR(length(w.frame().z), 1.0, 1e-15);
 }
 
+// Map::hybrid is the radial map on caps with the ellipse's centre in the region and the
+// parallel map on lunes, bit for bit: samples, iteration counts, inverses and pdfs, through
+// ProjectedCap (set up for the hybrid map: the lune's radial fields left out) and the plane
+// maps; every configuration, sun-sized and near-hemisphere caps, the inside of a sphere.
+template <class T>
+void expect_hybrid_is_its_parts(const ProjectedCap<T>& cap, const char* what) {
+  const Configuration c = cap.configuration();
+  const Map part = c == Configuration::lune ? Map::parallel : Map::radial;
+  ASSERT_EQ(cap.sampling_map(Map::hybrid), cap.empty() ? cap.sampling_map(Map::hybrid) : part);
+  for (Map m : {Map::cone, Map::parallel, Map::radial}) ASSERT_EQ(cap.sampling_map(m), m);
+  if (cap.empty()) return;
+  EXPECT_EQ(cap.geometry().radial_left_out, c == Configuration::lune) << what;
+  nusselt::Pcg32 rng(23);
+  for (const Vec2<double>& e : edge_grid()) {
+    const Vec2<T> u = rng.next_u32() % 2 ? Vec2<T>{T(e.x), T(e.y)}
+                                         : Vec2<T>{T(rng.next_double()), T(rng.next_double())};
+    int ih = -1, ip = -1;
+    const DirectionSample<T> h = cap.sample(Map::hybrid, u, &ih), p = cap.sample(part, u, &ip);
+    ASSERT_TRUE(same_bits(h.direction, p.direction) && same_bits(h.local, p.local) &&
+                same_bits(h.pdf, p.pdf) && ih == ip)
+        << what << " " << configuration_name(c) << " u=(" << u.x << ", " << u.y << ")";
+    ASSERT_TRUE(same_bits(cap.invert(Map::hybrid, h.direction), cap.invert(part, h.direction)))
+        << what;
+    ASSERT_TRUE(same_bits(cap.pdf(Map::hybrid, h.direction), cap.pdf(part, h.direction)));
+    if (sizeof(T) == 8) {
+      const CapGeometry& g = cap.geometry();
+      const PlanePoint a = hybrid_map(g, double(u.x), double(u.y));
+      const PlanePoint b = part == Map::parallel ? parallel_map(g, double(u.x), double(u.y))
+                                                 : radial_map(g, double(u.x), double(u.y));
+      ASSERT_TRUE(same_bits(a.dx, b.dx) && same_bits(a.y, b.y) && same_bits(a.z2, b.z2));
+      const PlanePoint q = direction_to_plane(g, vec_cast<double>(h.local));
+      ASSERT_TRUE(same_bits(hybrid_map_inverse(g, q), part == Map::parallel
+                                                          ? parallel_map_inverse(g, q)
+                                                          : radial_map_inverse(g, q)));
+    }
+  }
+}
+
+TYPED_TEST(Maps, HybridIsRadialOrParallelBitForBit) {
+  using T = TypeParam;
+  int lunes = 0, others = 0;
+  for (const CapCase& c : cap_cases()) {
+    const auto cap = ProjectedCap<T>::local(T(c.alpha), T(c.beta), Map::hybrid);
+    expect_hybrid_is_its_parts(cap, c.name);
+    (cap.configuration() == Configuration::lune ? lunes : others) += 1;
+  }
+  nusselt::Pcg32 rng(41);
+  for (int i = 0; i < 64; ++i) {
+    const double alpha = i % 4 == 0 ? 0.00465 : 0.01 + 1.55 * rng.next_double();
+    const double beta = -alpha + (kHalfPi + alpha) * rng.next_double();
+    const Vec3<T> n{T(0), T(0.6), T(0.8)}, p{T(1), T(-2), T(0.5)};
+    const Vec3<double> t1 = detail::any_orthonormal(vec_cast<double>(n));
+    const Vec3<double> dir = std::cos(beta) * t1 + std::sin(beta) * vec_cast<double>(n);
+    const double d = 2 / std::sin(alpha);
+    const auto sphere = ProjectedCap<T>::sphere(vec_cast<T>(vec_cast<double>(p) + d * dir), T(2), p,
+                                                n, Map::hybrid);
+    const auto sun = ProjectedCap<T>::distant(vec_cast<T>(dir), T(alpha), n, Map::hybrid);
+    expect_hybrid_is_its_parts(sphere, "sphere");
+    expect_hybrid_is_its_parts(sun, "sun");
+    (sphere.configuration() == Configuration::lune ? lunes : others) += 1;
+  }
+  const auto inside = ProjectedCap<T>::sphere({0, 0, 0}, T(1), {T(0.2), 0, 0}, {0, 0, 1});
+  ASSERT_EQ(inside.configuration(), Configuration::inside);
+  expect_hybrid_is_its_parts(inside, "inside");
+  EXPECT_GT(lunes, 10);
+  EXPECT_GT(others, 10);
+}
+
 // Every plane point lifts onto the unit sphere before the final normalisation: the
 // squared length x^2 + y^2 + z^2 of what the maps compute is 1 to a few ulps. The
 // direction's normalisation relies on it (detail::near_unit_inverse_length: within 2^-30),
@@ -383,7 +451,7 @@ TEST(Maps, PlanePointsLieOnTheUnitSphere) {
     Status st;
     const CapGeometry g = make_cap_geometry(c.alpha, c.beta, &st);
     ASSERT_EQ(st, Status::ok) << c.name;
-    for (Map m : kProjectedMaps) {
+    for (Map m : kPlaneMaps) {
       for (const Vec2<double>& u : edge_grid()) {
         int it = 0;
         const PlanePoint p =

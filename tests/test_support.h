@@ -2,6 +2,7 @@
 // in, the float/double type list, and long-double checks of a sampled direction.
 #pragma once
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -39,7 +40,17 @@ inline const std::vector<CapCase>& cap_cases() {
 }
 
 constexpr nusselt::Map kAllMaps[] = {nusselt::Map::cone, nusselt::Map::parallel,
-                                     nusselt::Map::radial};
+                                     nusselt::Map::radial, nusselt::Map::hybrid};
+// The paper's two maps, whose plane maps (parallel_map, radial_map) the tests of the maps'
+// definitions check (Jacobian, continuity, heights); Map::hybrid is one of them in each
+// configuration, bit for bit (Maps.HybridIsRadialOrParallelBitForBit).
+constexpr nusselt::Map kPlaneMaps[] = {nusselt::Map::parallel, nusselt::Map::radial};
+
+// Bitwise equality of two results (NaN-safe: the bits, not ==).
+template <class X>
+bool same_bits(const X& a, const X& b) {
+  return std::memcmp(&a, &b, sizeof(X)) == 0;
+}
 
 template <class T>
 constexpr const char* type_name() {

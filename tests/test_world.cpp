@@ -88,14 +88,9 @@ TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
   }
 }
 
-// Bitwise equality of two results (NaN-safe: the bits, not ==).
-template <class X>
-bool same_bits(const X& a, const X& b) {
-  return std::memcmp(&a, &b, sizeof(X)) == 0;
-}
-
-// A set-up for one map (Map::parallel or Map::cone: the radial map's own fields left out)
-// is the set-up for any map, but for those fields: every map samples, inverts and weighs
+// A set-up for one map (Map::parallel or Map::cone: the radial map's own fields left out;
+// Map::hybrid: the lune's left out) is the set-up for any map, but for those fields: every
+// map samples, inverts and weighs
 // its caps bit for bit alike, the radial map completing the fields for each call. Sphere,
 // sun and local set-ups over every configuration, sun-sized and near-hemisphere caps, the
 // inside of a sphere and invisible caps.
@@ -109,7 +104,9 @@ void expect_map_set_up_matches(const ProjectedCap<T>& any, const ProjectedCap<T>
       a.config == Configuration::ellipse_lune || a.config == Configuration::lune;
   *partial += has_radial_fields;
   EXPECT_FALSE(a.radial_left_out);
-  EXPECT_EQ(o.radial_left_out, has_radial_fields && set_up_for != Map::radial);
+  const bool left_out =
+      set_up_for == Map::hybrid ? a.config == Configuration::lune : set_up_for != Map::radial;
+  EXPECT_EQ(o.radial_left_out, has_radial_fields && left_out);
   // the shared fields, bit for bit (the doubles up to phi_l, and half_lune, parallel_switch)
   EXPECT_EQ(std::memcmp(&a, &o, offsetof(CapGeometry, phi_l)), 0);
   EXPECT_TRUE(same_bits(a.half_lune, o.half_lune));
@@ -150,7 +147,7 @@ TYPED_TEST_P(WorldTyped, SetUpForOneMapSamplesAsTheSetUpForAny) {
       const V p{0.25, -0.5, 1.0};
       const double r = 0.5 + rng.next_double(), d = r / std::sin(alpha);
       const Vec3<T> ct = vec_cast<T>(p + d * dir), pt = vec_cast<T>(p), nt = vec_cast<T>(n);
-      for (Map m : {Map::parallel, Map::cone, Map::radial}) {
+      for (Map m : kMaps) {
         SCOPED_TRACE(::testing::Message()
                      << "alpha " << alpha << " beta " << beta << " for " << map_name(m));
         expect_map_set_up_matches(ProjectedCap<T>::sphere(ct, T(r), pt, nt),

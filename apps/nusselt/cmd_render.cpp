@@ -31,10 +31,11 @@ int cmd_render(int argc, char** argv) {
       ->check(CLI::Range(1, 1 << 24));
   auto* ls_opt =
       app.add_option("--light-sampling", light,
-                     "sphere/sun light sampling: cone (uniform solid angle), parallel or "
-                     "radial (projected solid angle); default: the scene's integrator "
-                     "'light_sampling' string, else radial")
-          ->check(CLI::IsMember({"cone", "parallel", "radial"}));
+                     "sphere/sun light sampling: cone (uniform solid angle), parallel, "
+                     "radial or hybrid (projected solid angle; hybrid: radial, and parallel "
+                     "on lunes); default: the scene's integrator 'light_sampling' string, "
+                     "else radial")
+          ->check(CLI::IsMember({"cone", "parallel", "radial", "hybrid"}));
   app.add_option("--light-selection", selection,
                  "how lights are chosen per emitter sample: all (every light), uniform, power or "
                  "irradiance (by unoccluded Le F at the shading point); default: the scene's "

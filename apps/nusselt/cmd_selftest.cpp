@@ -1,6 +1,6 @@
 // nusselt selftest: the adversarial sweep of the core (src/selftest: lights densely around
 // every configuration boundary, random world-space lights, (s, t) on the edges of the
-// square, in float and double, for all three maps; each sample through the checks of
+// square, in float and double, for every map; each sample through the checks of
 // selftest_checks.h). Prints the table of counts; exit 1 on any failure.
 #include <cinttypes>
 #include <cmath>
@@ -67,7 +67,8 @@ int run_selftest(const SweepOptions& opt) {
 
 int cmd_selftest(int argc, char** argv) {
   CLI::App app("Adversarial sweep of the core: every configuration boundary, float and double, "
-               "all three maps; counts NaN, inf, outside-cap, below-horizon, pdf and inverse "
+               "every map (cone, parallel, radial, hybrid); counts NaN, inf, outside-cap, "
+               "below-horizon, pdf and inverse "
                "failures; exit 1 on any.",
                "selftest");
   SweepOptions opt;

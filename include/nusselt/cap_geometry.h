@@ -132,7 +132,7 @@ struct CircleAt {
   double c, to_circle;
 };
 
-NUSSELT_HOST_DEVICE inline CircleAt circle_at(const CapGeometry& g, double y) {
+NUSSELT_HOST_DEVICE NUSSELT_INLINE CircleAt circle_at(const CapGeometry& g, double y) {
   const bool partial = g.config == Configuration::ellipse_lune || g.config == Configuration::lune;
   if (partial && y <= g.yl) {
     const double d = (g.yl - y) * (g.yl + y);

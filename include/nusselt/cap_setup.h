@@ -6,10 +6,23 @@
 #include <cmath>
 
 #include "cap_geometry.h"
+#include "map.h"
 
 namespace nusselt {
 
 namespace detail {
+
+// Which partial configurations a set-up gives the radial map's own fields (the others
+// leave them out: CapGeometry::radial_left_out): those the map that will sample the cap
+// reads. Map::radial: both; Map::hybrid: the ellipse+lune (its lunes take the parallel map);
+// Map::parallel and Map::cone: neither.
+enum class RadialFields : unsigned char { none, all, ellipse_lune };
+
+NUSSELT_HOST_DEVICE inline RadialFields radial_fields_for(Map m) {
+  return m == Map::radial   ? RadialFields::all
+         : m == Map::hybrid ? RadialFields::ellipse_lune
+                            : RadialFields::none;
+}
 
 // sin(d), and the half-angle sines h = sin(d/2), hp = sin((alpha + |beta|)/2), of the angle
 // difference d = alpha - |beta|: they carry every difference of nearly equal angles.
@@ -48,7 +61,7 @@ NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca
 // the partial configurations compute their tangency point and areas here, once, and the
 // radial map's own fields only where `radial` asks for them (CapGeometry::radial_left_out).
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       bool radial);
+                                                       RadialFields radial);
 
 // The radial map's own fields, zero. left_out: a partial configuration's, not computed (the
 // radial map then computes them for each call); false where zero is their value.
@@ -67,11 +80,10 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
 }
 
 // Writes every field of g (which may be default-initialised: see CapGeometry). radial:
-// with the radial map's own fields (false: a set-up for the parallel map or the cone).
-NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
-                                                           double sb, double cb, double sin_d,
-                                                           const AngleDifference* ad,
-                                                           bool radial = true) {
+// where the radial map's own fields are computed (RadialFields).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void
+build_cap_geometry(CapGeometry& g, double sa, double ca, double sb, double cb, double sin_d,
+                   const AngleDifference* ad, RadialFields radial = RadialFields::all) {
   g.sin_alpha = sa;
   g.cos_alpha = ca;
   g.sin_beta = sb;
@@ -134,7 +146,7 @@ NUSSELT_HOST_DEVICE inline void set_radial_fields(CapGeometry& g) {
 // Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the
 // fully visible set-up stays small enough to inline.
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       bool radial) {
+                                                       RadialFields radial) {
   const double sa = g.sin_alpha, ca = g.cos_alpha, sb = g.sin_beta, cb = g.cos_beta;
   const double sin_d = g.sin_alpha_minus_abs_beta;
   g.config = sb >= 0 ? Configuration::ellipse_lune : Configuration::lune;
@@ -158,7 +170,8 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
     g.half_ellipse = g.parallel_switch = 0;
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
-  if (radial)
+  if (radial == RadialFields::all ||
+      (radial == RadialFields::ellipse_lune && g.config == Configuration::ellipse_lune))
     set_radial_fields(g);
   else
     clear_radial_fields(g, true);
@@ -179,7 +192,7 @@ NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
 // Local-frame set-up into g (may be default-initialised: on success every field is written;
 // a refusal writes nothing): exact angles give the differences.
 NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta,
-                                               bool radial = true) {
+                                               RadialFields radial = RadialFields::all) {
   const Status st = check_angles(&alpha, &beta);
   if (st != Status::ok) return st;
   const SinCos a = sin_cos(alpha), b = sin_cos(beta);

@@ -5,6 +5,7 @@
 #include "cap_setup.h"
 #include "cone.h"
 #include "config.h"
+#include "hybrid_map.h"
 #include "map.h"
 #include "parallel_map.h"
 #include "projected_cap.h"

@@ -72,8 +72,8 @@ NUSSELT_HOST_DEVICE inline SweepTarget sweep_target(const CapGeometry& g, double
 // the mirror for t < 1/2. M supplies the per-configuration halves (static functions
 // whole, ellipse_lune, lune: (g, s, target, &iterations) -> upper-half point).
 template <class M>
-NUSSELT_HOST_DEVICE inline PlanePoint sweep_map(const CapGeometry& g, double s, double t,
-                                                int* iterations) {
+NUSSELT_HOST_DEVICE NUSSELT_INLINE PlanePoint sweep_map(const CapGeometry& g, double s, double t,
+                                                        int* iterations) {
   const SweepTarget target = sweep_target(g, t);
   int it = 0;
   PlanePoint p{0, 0, 0};

@@ -6,6 +6,7 @@
 
 #include "cap_setup.h"
 #include "cone.h"
+#include "hybrid_map.h"
 #include "map.h"
 #include "parallel_map.h"
 #include "radial_map.h"
@@ -78,13 +79,14 @@ public:
 
   // Every set-up takes the map that will sample the cap. Map::parallel and Map::cone leave
   // out what only the radial map reads (two arctangents of an ellipse+lune set-up, one of a
-  // lune's: CapGeometry::radial_left_out); the default, Map::radial, sets up everything.
+  // lune's: CapGeometry::radial_left_out), Map::hybrid the lune's; the default, Map::radial,
+  // sets up everything.
   // Any map samples and inverts any of them, bit for bit alike: on a cap set up for another
   // map the radial map computes its fields for each call.
 
   // Local frame: alpha = half-angle, beta = elevation of the cap centre, in radians.
   NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta, Map map = Map::radial) {
-    const bool radial = map == Map::radial;
+    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{});
     c.frame_ = Frame{}; // the local frame is the world frame
     c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta), radial);
@@ -98,7 +100,7 @@ public:
   // Built from the vectors: sin(alpha) = r/d, cos(alpha) = sqrt((d - r)(d + r))/d, no angle.
   NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n,
                                                  Map map = Map::radial) {
-    const bool radial = map == Map::radial;
+    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{}); // one object, returned on every path (no copy of the geometry)
     const Vec3<double> nd = vec_cast<double>(n), cd = vec_cast<double>(center);
     const Vec3<double> pd = vec_cast<double>(p), v = cd - pd;
@@ -119,7 +121,7 @@ public:
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
   NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n,
                                                   Map map = Map::radial) {
-    const bool radial = map == Map::radial;
+    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{});
     const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
     const double a = double(angular_radius);
@@ -144,6 +146,15 @@ public:
   NUSSELT_HOST_DEVICE const CapGeometry& geometry() const { return geo_; }
   NUSSELT_HOST_DEVICE const Frame& frame() const { return frame_; }
 
+  // The map that samples and inverts this cap for `map`: Map::hybrid is the radial map
+  // where the region holds the ellipse's centre (ellipse, ellipse+lune, inside) and the
+  // parallel map on a lune, where each is the cheaper (hybrid_map.h). Both have the
+  // density cos(theta) / F, so pdf() is the same for every projected map.
+  NUSSELT_HOST_DEVICE Map sampling_map(Map map) const {
+    if (map != Map::hybrid) return map;
+    return geo_.config == Configuration::lune ? Map::parallel : Map::radial;
+  }
+
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
   // pdf 0 (world +z when the normal itself was invalid: not finite or of zero length). Projected
   // maps: pdf = cos(theta) / F, so Le f cos / pdf = Le f F.
@@ -159,6 +170,7 @@ public:
         pdf = uniform_cone_pdf(geo_.one_minus_cos_alpha);
       } else {
         const PlanePoint pp = map == Map::parallel ? parallel_map(geo_, s, t, iterations)
+                              : map == Map::hybrid ? hybrid_map(geo_, s, t, iterations)
                                                    : radial_map(geo_, s, t, iterations);
         w = plane_to_direction(geo_, pp);
         pdf = w.z / geo_.projected_solid_angle;
@@ -194,7 +206,9 @@ public:
       u = invert_uniform_cone_sample(local_to_cone(w), geo_.one_minus_cos_alpha);
     } else {
       const PlanePoint pp = direction_to_plane(geo_, w);
-      u = map == Map::parallel ? parallel_map_inverse(geo_, pp) : radial_map_inverse(geo_, pp);
+      u = map == Map::parallel ? parallel_map_inverse(geo_, pp)
+          : map == Map::hybrid ? hybrid_map_inverse(geo_, pp)
+                               : radial_map_inverse(geo_, pp);
     }
     return {T(u.x), T(u.y)};
   }
@@ -236,7 +250,8 @@ private:
   // The set-ups' checked paths, for input the single test of the common case did not pass:
   // every check in order, so that each refusal names its first problem.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_checked(Vec3<double> nd, Vec3<double> cd,
-                                                           Vec3<double> pd, double r, bool radial) {
+                                                           Vec3<double> pd, double r,
+                                                           detail::RadialFields radial) {
     frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
@@ -249,7 +264,7 @@ private:
   }
 
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
-                                                            double a, bool radial) {
+                                                            double a, detail::RadialFields radial) {
     frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     const Vec3<double> ud = detail::normalized(dd);
@@ -267,14 +282,14 @@ private:
   }
 
   // A distant light in unit direction u, angular radius a in (0, pi/2].
-  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, bool radial) {
+  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, detail::RadialFields radial) {
     const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
     set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, radial);
   }
 
   // Sphere of radius r at offset v = c - p (finite inputs, r > 0).
   NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r,
-                                      bool radial) {
+                                      detail::RadialFields radial) {
     double d2 = dot(v, v), rs = r;
     if (!detail::comfortable_length2(d2)) {
       // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
@@ -305,7 +320,7 @@ private:
   // before the square root that gives ca (the unit-circle corrections below are computed
   // beside the square roots, not after them: they are on the path to every sample).
   NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca,
-                                         double ca2, bool radial) {
+                                         double ca2, detail::RadialFields radial) {
     // cos(beta) |v| is the length of the tangential part of v, |v x n|, and x its direction,
     // n x (v x n) (subtracting (v.n) n from v would leave rounding noise along n; n x m is
     // orthogonal to n to an ulp whatever the noise in m). Both come from n and v alone, so

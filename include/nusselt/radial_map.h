@@ -66,8 +66,8 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
 // x = xe + rho ax cos tp, y = rho ay sin tp (rho = sqrt(s)), its height a sum of squares
 // (whole_ellipse_height2) with 1 - rho^2 = 1 - s and
 // 1 - rho cos tp = (1 - s)/(1 + rho) + rho (1 - cos tp), both without cancellation.
-NUSSELT_HOST_DEVICE inline PlanePoint radial_whole_ellipse(const CapGeometry& g, double s,
-                                                           double tp) {
+NUSSELT_HOST_DEVICE NUSSELT_INLINE PlanePoint radial_whole_ellipse(const CapGeometry& g, double s,
+                                                                   double tp) {
   const double rho = ::sqrt(s), one_minus_s = 1 - s;
   const SinCos sc = sin_cos(tp); // tp in [0, pi]
   return {rho * g.ax * sc.cos, rho * g.ay * sc.sin,
@@ -263,7 +263,8 @@ radial_partial_completed(const CapGeometry& g, double s, SweepTarget t, int* it)
 // left them out).
 struct RadialHalves {
   // the sector area is linear in the scaled angle: tp = pi u
-  NUSSELT_HOST_DEVICE static PlanePoint whole(const CapGeometry& g, double s, SweepTarget t, int*) {
+  NUSSELT_HOST_DEVICE NUSSELT_INLINE static PlanePoint whole(const CapGeometry& g, double s,
+                                                             SweepTarget t, int*) {
     return radial_whole_ellipse(g, s, kPi * t.u);
   }
   NUSSELT_HOST_DEVICE static PlanePoint ellipse_lune(const CapGeometry& g, double s, SweepTarget t,
@@ -322,8 +323,8 @@ NUSSELT_HOST_DEVICE inline Vec2<double> radial_map_inverse_of(const CapGeometry&
 } // namespace detail
 
 // (s, t) in [0,1]^2 -> point of the projected region, uniformly (Jacobian F).
-NUSSELT_HOST_DEVICE inline PlanePoint radial_map(const CapGeometry& g, double s, double t,
-                                                 int* iterations = nullptr) {
+NUSSELT_HOST_DEVICE NUSSELT_INLINE PlanePoint radial_map(const CapGeometry& g, double s, double t,
+                                                         int* iterations = nullptr) {
   return detail::sweep_map<detail::RadialHalves>(g, s, t, iterations);
 }
 

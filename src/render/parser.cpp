@@ -236,8 +236,8 @@ void parse_integrator(xml::Ctx& ctx, pugi::xml_node n) {
   if (ls) {
     Map l;
     if (!parse_map(ctx.attr(ls, "value").c_str(), &l))
-      ctx.fail(ls,
-               "unknown light_sampling '" + ctx.attr(ls, "value") + "' (cone, parallel or radial)");
+      ctx.fail(ls, "unknown light_sampling '" + ctx.attr(ls, "value") +
+                       "' (cone, parallel, radial or hybrid)");
     sc.light_sampling = l;
   }
   const pugi::xml_node lsel = p.find("light_selection");

@@ -19,7 +19,9 @@ Vec2<double> map_point(const ProjectedCap<double>& cap, Map map, double s, doubl
     const Vec3<double> w = cap.sample(Map::cone, {s, t}).local;
     return {w.x, w.y}; // orthographic projection: may fall outside the region
   }
-  const PlanePoint p = map == Map::parallel ? parallel_map(g, s, t) : radial_map(g, s, t);
+  const PlanePoint p = map == Map::parallel ? parallel_map(g, s, t)
+                       : map == Map::hybrid ? hybrid_map(g, s, t)
+                                            : radial_map(g, s, t);
   return {g.xe + p.dx, p.y};
 }
 

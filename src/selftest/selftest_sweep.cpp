@@ -60,7 +60,7 @@ void sweep_light(const Light<T>& L, uint64_t per_map, uint64_t seed, int max_exa
   const bool world = L.kind != Light<T>::local;
   const bool tiny = b.ref.alpha < 1e-4L && !b.ref.hemisphere;
   static const std::vector<Vec2<T>> special = special_points<T>();
-  for (int m = 0; m < 3; ++m) {
+  for (int m = 0; m < kMapCount; ++m) {
     Pcg32 rng(seed, uint64_t(m));
     const int ri = row_index(sizeof(T) == 4, m, world);
     Row& row = out.rows[ri];
@@ -148,9 +148,10 @@ SweepResult run_sweep(const SweepOptions& opt,
   res.float_lights = lf.size();
   res.double_lights = ld_.size();
   const uint64_t n_lights = lf.size() + ld_.size();
-  // Samples per (light, map); the lights with index < extra / 3 get one more per map.
-  const uint64_t per = opt.samples / (n_lights * 3), extra = opt.samples % (n_lights * 3);
-  auto count_for = [&](uint64_t light) { return per + (light < extra / 3 ? 1 : 0); };
+  // Samples per (light, map); the lights with index < extra / kMapCount get one more per map.
+  const uint64_t maps = kMapCount;
+  const uint64_t per = opt.samples / (n_lights * maps), extra = opt.samples % (n_lights * maps);
+  auto count_for = [&](uint64_t light) { return per + (light < extra / maps ? 1 : 0); };
 
   res.rejected_bad = check_rejections<float>(res.examples[0]);
   res.rejected_bad += check_rejections<double>(res.examples[0]);

@@ -92,16 +92,18 @@ struct Row {
   void merge(const Row& o);
 };
 
-// Rows: float then double; cone, parallel, radial; local then world space.
-constexpr int kRows = 2 * 3 * 2;
+// Rows: float then double; each map of kMaps; local then world space.
+constexpr int kMapCount = int(sizeof kMaps / sizeof kMaps[0]);
+constexpr int kRowsPerType = kMapCount * 2;
+constexpr int kRows = 2 * kRowsPerType;
 inline int row_index(bool is_float, int map, bool world) {
-  return (is_float ? 0 : 6) + map * 2 + (world ? 1 : 0);
+  return (is_float ? 0 : kRowsPerType) + map * 2 + (world ? 1 : 0);
 }
 inline const char* row_type(int row) {
-  return row < 6 ? "float" : "double";
+  return row < kRowsPerType ? "float" : "double";
 }
 inline Map row_map(int row) {
-  return kMaps[(row % 6) / 2];
+  return kMaps[(row % kRowsPerType) / 2];
 }
 inline const char* row_space(int row) {
   return row % 2 ? "world" : "local";

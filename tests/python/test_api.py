@@ -37,7 +37,7 @@ def test_broadcasting():
 
 def test_unit_directions_pdf_and_inverse():
     u = RNG.random((2000, 2))
-    for m in ("radial", "parallel", "cone"):
+    for m in ("radial", "parallel", "cone", "hybrid"):
         for a, b in [(0.4, 0.9), (0.5, 0.2), (0.5, -0.3), (0.00465, 0.0)]:
             d, p = nusselt.sample(a, b, u, map=m, dtype=np.float64)
             assert np.allclose(np.linalg.norm(d, axis=1), 1, atol=1e-12)
@@ -105,7 +105,7 @@ def test_float_rounds_u_first():
     # float64 and float32 inputs of the same float values give the same result (guards the
     # GCC 12 -O3 fold of double(float(x)) -> x; python/CMakeLists.txt works around it).
     u = RNG.random((1000, 2))
-    for m in ("radial", "parallel", "cone"):
+    for m in ("radial", "parallel", "cone", "hybrid"):
         d1, p1 = nusselt.sample(0.4, 0.2, u, map=m, dtype=np.float32)
         d2, p2 = nusselt.sample(0.4, 0.2, u.astype(np.float32), map=m)  # float32 from u
         assert np.array_equal(d1, d2) and np.array_equal(p1, p2)

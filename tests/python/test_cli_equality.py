@@ -10,7 +10,7 @@ import nusselt
 
 LOCAL = [(0.3, 0.9), (0.4, 0.2), (0.6, -0.3), (0.00465, 0.001), (0.00465, -0.002),
          (1.5, 0.1), (1.2, 1.5707963267948966)]
-MAPS = ["radial", "parallel", "cone"]
+MAPS = ["radial", "parallel", "cone", "hybrid"]
 TYPES = {"float": np.float32, "double": np.float64}
 
 

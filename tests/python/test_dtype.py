@@ -4,6 +4,8 @@ float32 arrays (and numpy float32 scalars) stay float32; anything else — float
 arrays, lists, Python numbers alone — computes in float64. Python numbers are weak: they
 take the type of the arrays they come with. An explicit dtype always wins.
 """
+import re
+
 import numpy as np
 import pytest
 
@@ -59,6 +61,6 @@ def test_explicit_dtype_wins():
 
 
 def test_maps_are_the_core_vocabulary():
-    assert nusselt.MAPS == ("cone", "parallel", "radial")
-    with pytest.raises(ValueError, match="map must be one of cone|parallel|radial"):
+    assert nusselt.MAPS == ("cone", "parallel", "radial", "hybrid")
+    with pytest.raises(ValueError, match=re.escape("map must be one of cone|parallel|radial|hybrid")):
         nusselt.sample(0.3, 0.2, U64, map="polar")
