@@ -80,7 +80,8 @@ T unit(T v) {
 
 template <class T>
 void run(Reader& r, int kind, Map map) {
-  ProjectedCap<T> cap, lean; // lean: set up for the parallel map (no radial fields)
+  ProjectedCap<T> cap, lean, hyb; // lean: set up for the parallel map (no radial fields),
+                                  // hyb: for the hybrid map (no lune radial fields)
   ProjectedCap<double> twin;
   Reference ref;
   bool expect_valid = true;
@@ -88,6 +89,7 @@ void run(Reader& r, int kind, Map map) {
     const T alpha = r.get<T>(), beta = r.get<T>();
     cap = ProjectedCap<T>::local(alpha, beta);
     lean = ProjectedCap<T>::local(alpha, beta, Map::parallel);
+    hyb = ProjectedCap<T>::local(alpha, beta, Map::hybrid);
     twin = ProjectedCap<double>::local(double(alpha), double(beta));
     ref = local_reference(alpha, beta);
     // the documented range, with its 1e-7 allowance for pi/2 rounded to T (float's nearest
@@ -101,6 +103,7 @@ void run(Reader& r, int kind, Map map) {
     const Vec3<T> p = r.vec<T>(), n = r.vec<T>();
     cap = ProjectedCap<T>::sphere(c, rad, p, n);
     lean = ProjectedCap<T>::sphere(c, rad, p, n, Map::parallel);
+    hyb = ProjectedCap<T>::sphere(c, rad, p, n, Map::hybrid);
     twin = ProjectedCap<double>::sphere(vec_cast<double>(c), double(rad), vec_cast<double>(p),
                                         vec_cast<double>(n));
     if (!cap.valid()) return;
@@ -112,6 +115,7 @@ void run(Reader& r, int kind, Map map) {
     const Vec3<T> n = r.vec<T>();
     cap = ProjectedCap<T>::distant(d, a, n);
     lean = ProjectedCap<T>::distant(d, a, n, Map::parallel);
+    hyb = ProjectedCap<T>::distant(d, a, n, Map::hybrid);
     twin = ProjectedCap<double>::distant(vec_cast<double>(d), double(a), vec_cast<double>(n));
     if (!cap.valid()) return;
     ref = distant_reference(d, a, n);
@@ -126,6 +130,13 @@ void run(Reader& r, int kind, Map map) {
   if (std::memcmp(&a, &b, sizeof a) != 0 || std::memcmp(&ia, &ib, sizeof ia) != 0 ||
       lean.configuration() != cap.configuration() || lean.status() != cap.status())
     fail("set-up for the parallel map differs", map_name(map), 0);
+  // the hybrid map is the radial or the parallel map, bit for bit, on its own set-up too
+  const Map part = cap.sampling_map(Map::hybrid);
+  const DirectionSample<T> h = hyb.sample(Map::hybrid, u), q = cap.sample(part, u);
+  const Vec2<T> ih = hyb.invert(Map::hybrid, q.direction), iq = cap.invert(part, q.direction);
+  if (std::memcmp(&h, &q, sizeof h) != 0 || std::memcmp(&ih, &iq, sizeof ih) != 0 ||
+      hyb.configuration() != cap.configuration())
+    fail("hybrid map differs from the map it takes", map_name(part), 0);
   if (!cap.valid() || cap.empty()) {
     const DirectionSample<T> d = cap.sample(map, u);
     if (d.pdf != 0 || !is_finite(vec_cast<double>(d.direction)))

@@ -236,7 +236,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double inverse_length(double l2) {
 
 // 1 / sqrt(l2) for l2 = 1 + d known to lie within 2^-30 of 1: the pairs (sin, cos) and the
 // lifted plane points, whose squared lengths are 1 up to a few ulps of their own roundings
-// (docs/numerics.md). 1 - d/2 = 1.5 - l2/2 (l2/2 exact, one rounding); the series' next
+// (docs/math.md §2). 1 - d/2 = 1.5 - l2/2 (l2/2 exact, one rounding); the series' next
 // term 3 d^2/8 is below 2^-61: within 0.5 ulp with no test, no branch and two operations.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double near_unit_inverse_length(double l2) {
   return 1.5 - 0.5 * l2;
