@@ -16,6 +16,7 @@
 #include "test_integrals.h"
 
 namespace nr = nusselt::render;
+using nusselt::kMaps;
 using nusselt::Map;
 
 namespace {
@@ -193,7 +194,7 @@ TEST(LightSelection, IrradianceSelectionIsNoiseFree) {
       }
     return w;
   };
-  for (Map m : {Map::parallel, Map::radial}) {
+  for (Map m : {Map::parallel, Map::radial, Map::hybrid}) {
     nr::RenderOptions o = opts(m, 1);
     o.pixel_centers = true;
     o.passes = true;
@@ -222,7 +223,7 @@ TEST(LightSelection, FullyVisibleWeightNeedsNoCap) {
   const V p = plane_point(5, 7);
   const nr::ShadingPoint sp{nr::V3(p.x, p.y, p.z), nr::V3(0, 0, 1), 0};
   ASSERT_EQ(scene->emitters.size(), 2u);
-  for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+  for (Map m : kMaps) {
     SCOPED_TRACE(nusselt::map_name(m));
     const auto full = nr::make_sphere_light(*scene, scene->emitters[0], m);
     nr::LightSetup s;
@@ -304,7 +305,7 @@ TEST(LightSelection, SelectionModesAgreeWithAll) {
 TEST(Passes, OneSetupPerShadingPointAndLight) {
   const auto scene =
       nr::load_scene_string(plane_scene(sphere_light({1.6, 1.0, 1.2}, 0.3, 5), 1, 1), "once");
-  for (Map m : {Map::cone, Map::parallel, Map::radial}) {
+  for (Map m : kMaps) {
     nr::RenderOptions o = opts(m, 4);
     o.passes = true;
     const nr::RenderResult r = nr::render(*scene, o);
