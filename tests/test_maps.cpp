@@ -375,9 +375,9 @@ template <class T>
 void expect_hybrid_is_its_parts(const ProjectedCap<T>& cap, const char* what) {
   const Configuration c = cap.configuration();
   const Map part = c == Configuration::lune ? Map::parallel : Map::radial;
-  ASSERT_EQ(cap.sampling_map(Map::hybrid), cap.empty() ? cap.sampling_map(Map::hybrid) : part);
   for (Map m : {Map::cone, Map::parallel, Map::radial}) ASSERT_EQ(cap.sampling_map(m), m);
   if (cap.empty()) return;
+  ASSERT_EQ(cap.sampling_map(Map::hybrid), part) << what;
   EXPECT_EQ(cap.geometry().radial_left_out, c == Configuration::lune) << what;
   nusselt::Pcg32 rng(23);
   for (const Vec2<double>& e : edge_grid()) {

@@ -291,7 +291,7 @@ TEST(World, TangencyPointIsOnTheUnitCircle) {
 // within 2^-30 of unit length: after it they are unit to 4 ulps of 1 (the correction's
 // rounding, the products' two and the 1.5 ulps by which cos^2(alpha), computed beside the
 // square root, differs from the square of cos(alpha)), at every scale, for tiny gaps d - r,
-// caps centred on or tangent to the normal, and in float. Measured: 2.27.
+// caps centred on the normal or next to it, and in float. Measured: 2.27.
 TEST(World, SinesAndCosinesAreOnTheUnitCircle) {
   nusselt::Pcg32 rng(17);
   double worst = 0;
