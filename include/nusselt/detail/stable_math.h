@@ -106,8 +106,10 @@ NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
 //   g = sum C_k v^(2k+1) / (2k + 1)       (G(v) less its first term v^3 / 6)
 // given p = v^(2K+1) and sk = S_K (S_{k+1} = 1 + a^2 S_k), unrolled with the coefficients as
 // literals: no division in the loop (two per term had made it throughput-bound). Stops when
-// a term adds less than 1e-17 of d; g's terms, relative to g >= v^3 / 6, are then smaller
-// still (by S_k 40 / (6 v^2) >= 26). v <= 1/2 needs at most 28 terms; k = 63 is never reached.
+// a term adds less than 1e-17 of d, tested at every odd k (one term more, below that, costs
+// less than the test on every term: 26 instructions per parallel lune sample); g's terms,
+// relative to g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 26). v <= 1/2
+// needs at most 29 terms; k = 63 is never reached.
 struct GapSeries {
   double d, g;
 };
@@ -122,7 +124,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE GapSeries gap_series(double p, double sk, dou
   if constexpr (K == 63) {
     return sum;
   } else {
-    if (dterm <= 1e-17 * sum.d) return sum;
+    if (K % 2 == 1 && dterm <= 1e-17 * sum.d) return sum;
     return gap_series<K + 1>(p * v2, 1 + a2 * sk, v2, a2, sum);
   }
 }
