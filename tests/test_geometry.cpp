@@ -172,17 +172,16 @@ TEST(Geometry, EverySetUpWritesEveryField) {
     const double sa = std::sin(c.alpha), ca = std::cos(c.alpha);
     const double sb = std::sin(c.beta), cb = std::cos(c.beta);
     // with and without the radial map's own fields, and with the ellipse+lune's alone
-    for (detail::RadialFields radial : {detail::RadialFields::all, detail::RadialFields::none,
-                                        detail::RadialFields::ellipse_lune}) {
+    for (Map map : {Map::radial, Map::parallel, Map::hybrid}) {
       expect_every_field_written(
           [&](CapGeometry& g) {
             detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),
-                                       nullptr, radial);
+                                       nullptr, map);
           },
           c.config);
       expect_every_field_written(
           [&](CapGeometry& g) {
-            ASSERT_EQ(detail::set_up_local(g, c.alpha, c.beta, radial), Status::ok);
+            ASSERT_EQ(detail::set_up_local(g, c.alpha, c.beta, map), Status::ok);
           },
           c.config);
     }

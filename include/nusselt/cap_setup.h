@@ -10,19 +10,16 @@
 
 namespace nusselt {
 
-namespace detail {
-
-// Which partial configurations a set-up gives the radial map's own fields (the others
-// leave them out: CapGeometry::radial_left_out): those the map that will sample the cap
-// reads. Map::radial: both; Map::hybrid: the ellipse+lune (its lunes take the parallel map);
-// Map::parallel and Map::cone: neither.
-enum class RadialFields : unsigned char { none, all, ellipse_lune };
-
-NUSSELT_HOST_DEVICE inline RadialFields radial_fields_for(Map m) {
-  return m == Map::radial   ? RadialFields::all
-         : m == Map::hybrid ? RadialFields::ellipse_lune
-                            : RadialFields::none;
+// The map that samples and inverts a cap of configuration c for `map`: Map::hybrid is the
+// radial map where the region holds the ellipse's centre (ellipse, ellipse+lune, inside)
+// and the parallel map on a lune, where each is the cheaper (hybrid_map.h); every other
+// map is itself. A set-up computes the radial map's own fields where this is Map::radial.
+NUSSELT_HOST_DEVICE inline Map sampling_map(Map map, Configuration c) {
+  if (map != Map::hybrid) return map;
+  return c == Configuration::lune ? Map::parallel : Map::radial;
 }
+
+namespace detail {
 
 // sin(d), and the half-angle sines h = sin(d/2), hp = sin((alpha + |beta|)/2), of the angle
 // difference d = alpha - |beta|: they carry every difference of nearly equal angles.
@@ -59,9 +56,10 @@ NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca
 // description). ad gives the half-angle sines; null: from the sines and cosines, and only
 // where the configuration uses them. A fully visible cap needs no transcendental function;
 // the partial configurations compute their tangency point and areas here, once, and the
-// radial map's own fields only where `radial` asks for them (CapGeometry::radial_left_out).
+// radial map's own fields only where `map` samples them with the radial map (sampling_map;
+// elsewhere CapGeometry::radial_left_out).
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       RadialFields radial);
+                                                       Map map);
 
 // The radial map's own fields, zero. left_out: a partial configuration's, not computed (the
 // radial map then computes them for each call); false where zero is their value.
@@ -79,11 +77,12 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
   clear_radial_fields(g, false);
 }
 
-// Writes every field of g (which may be default-initialised: see CapGeometry). radial:
-// where the radial map's own fields are computed (RadialFields).
-NUSSELT_HOST_DEVICE NUSSELT_INLINE void
-build_cap_geometry(CapGeometry& g, double sa, double ca, double sb, double cb, double sin_d,
-                   const AngleDifference* ad, RadialFields radial = RadialFields::all) {
+// Writes every field of g (which may be default-initialised: see CapGeometry), for the map
+// that will sample it (the radial map's own fields only where that map reads them).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
+                                                           double sb, double cb, double sin_d,
+                                                           const AngleDifference* ad,
+                                                           Map map = Map::radial) {
   g.sin_alpha = sa;
   g.cos_alpha = ca;
   g.sin_beta = sb;
@@ -114,7 +113,7 @@ build_cap_geometry(CapGeometry& g, double sa, double ca, double sb, double cb, d
     return;
   }
   const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
-  build_partial_geometry(g, a.h, a.hp, radial);
+  build_partial_geometry(g, a.h, a.hp, map);
 }
 
 // The radial map's own fields of a partial configuration, from the shared ones: the angles
@@ -146,7 +145,7 @@ NUSSELT_HOST_DEVICE inline void set_radial_fields(CapGeometry& g) {
 // Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the
 // fully visible set-up stays small enough to inline.
 NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       RadialFields radial) {
+                                                       Map map) {
   const double sa = g.sin_alpha, ca = g.cos_alpha, sb = g.sin_beta, cb = g.cos_beta;
   const double sin_d = g.sin_alpha_minus_abs_beta;
   g.config = sb >= 0 ? Configuration::ellipse_lune : Configuration::lune;
@@ -170,8 +169,7 @@ NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h,
     g.half_ellipse = g.parallel_switch = 0;
   }
   g.projected_solid_angle = 2 * (g.half_ellipse + g.half_lune);
-  if (radial == RadialFields::all ||
-      (radial == RadialFields::ellipse_lune && g.config == Configuration::ellipse_lune))
+  if (sampling_map(map, g.config) == Map::radial)
     set_radial_fields(g);
   else
     clear_radial_fields(g, true);
@@ -192,12 +190,12 @@ NUSSELT_HOST_DEVICE inline Status check_angles(double* alpha, double* beta) {
 // Local-frame set-up into g (may be default-initialised: on success every field is written;
 // a refusal writes nothing): exact angles give the differences.
 NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, double beta,
-                                               RadialFields radial = RadialFields::all) {
+                                               Map map = Map::radial) {
   const Status st = check_angles(&alpha, &beta);
   if (st != Status::ok) return st;
   const SinCos a = sin_cos(alpha), b = sin_cos(beta);
   const AngleDifference ad = angle_difference(alpha, beta);
-  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad, radial);
+  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad, map);
   return st;
 }
 

@@ -38,7 +38,8 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE PlanePoint hybrid_map(const CapGeometry& g, d
 
 // Inverse of hybrid_map for a point of the region: (s, t) in [0, 1]^2.
 NUSSELT_HOST_DEVICE inline Vec2<double> hybrid_map_inverse(const CapGeometry& g, PlanePoint p) {
-  return g.config == Configuration::lune ? parallel_map_inverse(g, p) : radial_map_inverse(g, p);
+  return sampling_map(Map::hybrid, g.config) == Map::parallel ? parallel_map_inverse(g, p)
+                                                              : radial_map_inverse(g, p);
 }
 
 } // namespace nusselt

@@ -11,7 +11,7 @@ enum class Map : unsigned char {
   radial,   // projected solid angle, radial map
   // projected solid angle, per configuration the cheaper of the two exact maps: the radial
   // map where the region holds the ellipse's centre (ellipse, ellipse+lune, the inside
-  // disk), the parallel map on a lune (ProjectedCap::sampling_map; docs/performance.md)
+  // disk), the parallel map on a lune (sampling_map in cap_setup.h; docs/performance.md)
   hybrid,
 };
 

@@ -86,10 +86,9 @@ public:
 
   // Local frame: alpha = half-angle, beta = elevation of the cap centre, in radians.
   NUSSELT_HOST_DEVICE static ProjectedCap local(T alpha, T beta, Map map = Map::radial) {
-    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{});
     c.frame_ = Frame{}; // the local frame is the world frame
-    c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta), radial);
+    c.status_ = detail::set_up_local(c.geo_, double(alpha), double(beta), map);
     if (c.status_ != Status::ok) c.geo_ = CapGeometry{};
     c.check_representable();
     return c;
@@ -100,7 +99,6 @@ public:
   // Built from the vectors: sin(alpha) = r/d, cos(alpha) = sqrt((d - r)(d + r))/d, no angle.
   NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n,
                                                  Map map = Map::radial) {
-    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{}); // one object, returned on every path (no copy of the geometry)
     const Vec3<double> nd = vec_cast<double>(n), cd = vec_cast<double>(center);
     const Vec3<double> pd = vec_cast<double>(p), v = cd - pd;
@@ -111,9 +109,9 @@ public:
     if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(v, v)) &&
         r > 0 && r <= kMaxDouble) {
       c.frame_.z = detail::normalized(nd);
-      c.set_sphere(v, cd, pd, r, radial);
+      c.set_sphere(v, cd, pd, r, map);
     } else {
-      c.set_sphere_checked(nd, cd, pd, r, radial);
+      c.set_sphere_checked(nd, cd, pd, r, map);
     }
     return c;
   }
@@ -121,7 +119,6 @@ public:
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
   NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n,
                                                   Map map = Map::radial) {
-    const detail::RadialFields radial = detail::radial_fields_for(map);
     ProjectedCap c(Unset{});
     const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
     const double a = double(angular_radius);
@@ -129,9 +126,9 @@ public:
     if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(dd, dd)) &&
         a > 0 && a <= kHalfPi) {
       c.frame_.z = detail::normalized(nd);
-      c.set_distant(detail::normalized(dd), a, radial);
+      c.set_distant(detail::normalized(dd), a, map);
     } else {
-      c.set_distant_checked(nd, dd, a, radial);
+      c.set_distant_checked(nd, dd, a, map);
     }
     return c;
   }
@@ -146,13 +143,10 @@ public:
   NUSSELT_HOST_DEVICE const CapGeometry& geometry() const { return geo_; }
   NUSSELT_HOST_DEVICE const Frame& frame() const { return frame_; }
 
-  // The map that samples and inverts this cap for `map`: Map::hybrid is the radial map
-  // where the region holds the ellipse's centre (ellipse, ellipse+lune, inside) and the
-  // parallel map on a lune, where each is the cheaper (hybrid_map.h). Both have the
-  // density cos(theta) / F, so pdf() is the same for every projected map.
+  // The map that samples and inverts this cap for `map` (nusselt::sampling_map). Every
+  // projected map has the density cos(theta) / F, so pdf() is the same for all of them.
   NUSSELT_HOST_DEVICE Map sampling_map(Map map) const {
-    if (map != Map::hybrid) return map;
-    return geo_.config == Configuration::lune ? Map::parallel : Map::radial;
+    return nusselt::sampling_map(map, geo_.config);
   }
 
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
@@ -250,8 +244,7 @@ private:
   // The set-ups' checked paths, for input the single test of the common case did not pass:
   // every check in order, so that each refusal names its first problem.
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_checked(Vec3<double> nd, Vec3<double> cd,
-                                                           Vec3<double> pd, double r,
-                                                           detail::RadialFields radial) {
+                                                           Vec3<double> pd, double r, Map map) {
     frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     if (!is_finite(cd) || !is_finite(pd) || !is_finite(r)) {
@@ -259,12 +252,12 @@ private:
     } else if (!(r > 0)) {
       fail(Status::nonpositive_radius);
     } else if (normal_ok) {
-      set_sphere(cd - pd, cd, pd, r, radial);
+      set_sphere(cd - pd, cd, pd, r, map);
     }
   }
 
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
-                                                            double a, detail::RadialFields radial) {
+                                                            double a, Map map) {
     frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     const Vec3<double> ud = detail::normalized(dd);
@@ -277,19 +270,19 @@ private:
     } else if (!(dot(ud, ud) > 0.25)) {
       fail(Status::degenerate_direction);
     } else if (normal_ok) {
-      set_distant(ud, a, radial);
+      set_distant(ud, a, map);
     }
   }
 
   // A distant light in unit direction u, angular radius a in (0, pi/2].
-  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, detail::RadialFields radial) {
+  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, Map map) {
     const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
-    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, radial);
+    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, map);
   }
 
   // Sphere of radius r at offset v = c - p (finite inputs, r > 0).
   NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r,
-                                      detail::RadialFields radial) {
+                                      Map map) {
     double d2 = dot(v, v), rs = r;
     if (!detail::comfortable_length2(d2)) {
       // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
@@ -309,7 +302,7 @@ private:
     }
     // sin(alpha) = r/d; cos(alpha) d = sqrt((d - r)(d + r)), exact near pi/2.
     const double inv = 1 / d, dd = (d - rs) * (d + rs);
-    set_direction(v, inv, rs * inv, ::sqrt(dd) * inv, dd * (inv * inv), radial);
+    set_direction(v, inv, rs * inv, ::sqrt(dd) * inv, dd * (inv * inv), map);
   }
 
   // The cap centre in direction c = inv v (|c| = 1 to rounding): builds x, y and the local
@@ -320,7 +313,7 @@ private:
   // before the square root that gives ca (the unit-circle corrections below are computed
   // beside the square roots, not after them: they are on the path to every sample).
   NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca,
-                                         double ca2, detail::RadialFields radial) {
+                                         double ca2, Map map) {
     // cos(beta) |v| is the length of the tangential part of v, |v x n|, and x its direction,
     // n x (v x n) (subtracting (v.n) n from v would leave rounding noise along n; n x m is
     // orthogonal to n to an ulp whatever the noise in m). Both come from n and v alone, so
@@ -360,7 +353,7 @@ private:
     const double na = detail::near_unit_inverse_length(sa * sa + ca2);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
-                               nullptr, radial);
+                               nullptr, map);
     check_representable();
   }
 

@@ -198,8 +198,7 @@ inline bool periodic_t(const CapGeometry& g, Map map) {
   if (map == Map::cone) return true;
   // Radial: t = 0 and t = 1 both reach the far end of the ellipse on y = 0, except for the
   // lune, whose two ends are the cusps (xl, -yl) and (xl, yl).
-  // (the hybrid map is the radial map except on the lune)
-  return (map == Map::radial || map == Map::hybrid) && g.config != Configuration::lune;
+  return sampling_map(map, g.config) == Map::radial && g.config != Configuration::lune;
 }
 
 // Backward error of the inverse at direction w (of a cap of type T, machine epsilon eps).

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -93,7 +94,7 @@ struct Row {
 };
 
 // Rows: float then double; each map of kMaps; local then world space.
-constexpr int kMapCount = int(sizeof kMaps / sizeof kMaps[0]);
+constexpr int kMapCount = int(std::size(kMaps));
 constexpr int kRowsPerType = kMapCount * 2;
 constexpr int kRows = 2 * kRowsPerType;
 inline int row_index(bool is_float, int map, bool world) {
