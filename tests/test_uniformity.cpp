@@ -18,7 +18,11 @@ using namespace testing_support;
 
 constexpr int kRings = 10, kSectors = 24;
 constexpr int kSamples = 120000;
-// number of chi-square tests in this file: cases x maps x types (+ the inside policy)
+// Šidák's per-test level for a 1 % family-wise level over the 80 chi-square tests this
+// file had before the hybrid map (13 cases x 3 maps x 2 types + the inside policy's 2). It
+// runs 110 now (4 maps; the inside policy for 3 projected maps): the level is kept, which
+// is stricter per test than the 9.1e-5 the correction for 110 would give (family-wise
+// 1.4 % instead of 1 %).
 constexpr int kTests = 13 * 3 * 2 + 2;
 const double kSidak = 1 - std::pow(1 - 0.01, 1.0 / kTests);
 
