@@ -304,6 +304,40 @@ TEST(FastMath, SinCosToQuarterPiIsSinCosWithoutReduction) {
   EXPECT_LE(eo, 2.0);
 }
 
+// The radial whole ellipse's sin_cos_pi(u, 1 - u) against sin(pi u) with the argument
+// reduced exactly in long double (sin(pi min(u, 1 - u)), cos(pi u) = sin(pi (1/2 - u))), from
+// both of the sweep target's forms: u exact with 1 - u rounded (t >= 1/2) and 1 - u exact
+// with u rounded (t < 1/2), over a dense grid of t and the neighbours of the points where
+// the reduction switches (t = 0, 1/8, 1/4, 3/8, 1/2 and their mirrors).
+TEST(FastMath, SinCosPiWithinTheBoundsOfSinCos) {
+  double es = 0, ec = 0, eo = 0;
+  for (double t : dense(0, 1, 2000000, {0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1})) {
+    const double u = std::fabs(2 * t - 1), u_comp = 2 * std::fmin(t, 1 - t);
+    const detail::SinCos sc = detail::sin_cos_pi(u, u_comp);
+    // the exact value of u: whichever of the two is exact (t >= 1/2: u = 2t - 1 exactly)
+    const long double lu = t >= 0.5 ? (long double)u : 1.0L - (long double)u_comp;
+    const long double lc = t >= 0.5 ? 1.0L - (long double)u : (long double)u_comp; // 1 - u
+    const long double v = lu <= lc ? lu : lc, pi = 3.141592653589793238462643383279502884L;
+    const long double h = sinl(pi * lu / 2);
+    const double a = ulps(sc.sin, sinl(pi * v)), b = ulps(sc.cos, sinl(pi * (0.5L - lu)));
+    es = std::fmax(es, a), ec = std::fmax(ec, b);
+    eo = std::fmax(eo, ulps(sc.one_minus_cos, 2 * h * h));
+    ASSERT_GE(sc.sin, 0) << t; // the upper half: sin(pi u) >= 0
+  }
+  // exact where the angle is a multiple of pi/2 (sin_cos(kPi * u) left an ulp of pi there)
+  EXPECT_EQ(detail::sin_cos_pi(1, 0).sin, 0);
+  EXPECT_EQ(detail::sin_cos_pi(0.5, 0.5).cos, 0);
+  EXPECT_EQ(detail::sin_cos_pi(0, 1).cos, 1);
+  std::printf("sin_cos_pi max error: sin %.3f, cos %.3f, 1 - cos %.3f ulp\n", es, ec, eo);
+  // sin_cos's bounds plus the rounding of pi w (inherent in an angle held in double, and
+  // the same for the sin_cos(pi u) this replaced: 1 - cos 4.08 ulp there too): up to half an
+  // ulp of the angle, which moves sin and cos by up to half an ulp and 1 - cos ~ angle^2 / 2
+  // by up to two
+  EXPECT_LE(es, 2.0);
+  EXPECT_LE(ec, 2.0);
+  EXPECT_LE(eo, 4.5);
+}
+
 TEST(FastMath, Atan2WithinOneAndAHalfUlpInEveryQuadrant) {
   double e = 0;
   for (double t : dense(-kPi, kPi, 1000000, {0, kHalfPi, kPi, -kHalfPi, -kPi, kPi / 4})) {

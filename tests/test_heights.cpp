@@ -37,6 +37,17 @@ q parallel_band_angle(const CapGeometry& g, double t) {
   return atan2q(q(b.sin_phi), q(b.cos_phi));
 }
 
+// The radial map's whole-ellipse angle pi u as the map holds it (detail::sin_cos_pi): the
+// kernel's argument x = pi w rounded, w the exactly reduced u, and the symmetries that
+// take it back to pi u in 113 bits.
+q radial_whole_angle(const CapGeometry& g, double t) {
+  const detail::SweepTarget target = detail::sweep_target(g, t);
+  const double v = std::min(target.u, target.u_comp), w = std::min(v, 0.5 - v);
+  const q x = q(kPi * w), pi = 2 * acosq(q(0));
+  const q pv = v > 0.25 ? pi / 2 - x : x; // pi min(u, 1 - u)
+  return target.u_comp < target.u ? pi - pv : pv;
+}
+
 struct Worst {
   double z2 = 0, dx = 0, y = 0;
 };
@@ -89,25 +100,29 @@ std::vector<Case> whole_ellipse_cases() {
   };
 }
 
-// The radial map: the angle tp is kPi * |2t - 1| rounded, its point sqrt(s) (ax cos, ay sin).
+// The radial map: the angle tp = pi |2t - 1| as radial_whole_angle, its point sqrt(s) (ax cos, ay
+// sin).
 TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
+  Worst all;
   for (const Case& c : whole_ellipse_cases()) {
     const q sa = sinq(c.alpha), sb = sinq(c.beta);
     const Worst w = check_points(
         c.alpha, c.beta,
         [](const CapGeometry& g, double s, double t) { return radial_map(g, s, t); },
-        [&](const CapGeometry&, double s, double t, q* dx, q* y) {
-          const double tp = kPi * std::fabs(2 * t - 1);
-          const q rho = sqrtq(q(s));
-          *dx = rho * sa * sb * cosq(q(tp)), *y = rho * sa * sinq(q(tp));
+        [&](const CapGeometry& g, double s, double t, q* dx, q* y) {
+          const q tp = radial_whole_angle(g, t), rho = sqrtq(q(s));
+          *dx = rho * sa * sb * cosq(tp), *y = rho * sa * sinq(tp);
         });
     SCOPED_TRACE(testing::Message() << "alpha " << c.alpha << " beta " << c.beta);
     // every term of z^2 is positive: a few roundings each (measured: z^2 <= 2.8 ulps, dx and
     // y <= 1.3; the sector formula of ellipse+lune gives <= 3.1 here, 1 - x^2 - y^2 1e27)
+    all.z2 = std::max(all.z2, w.z2), all.dx = std::max(all.dx, w.dx), all.y = std::max(all.y, w.y);
     EXPECT_LE(w.z2, 6.0);
     EXPECT_LE(w.dx, 4.0);
     EXPECT_LE(w.y, 4.0);
   }
+  std::printf("radial whole-ellipse point: z^2 %.2f, dx %.2f, y %.2f ulps\n", all.z2, all.dx,
+              all.y);
 }
 
 // The parallel map (parallel_whole_ellipse): the band angle phi = atan2(sin phi, cos phi) of

@@ -67,9 +67,9 @@ NUSSELT_HOST_DEVICE inline PlanePoint radial_ellipse_sector(const CapGeometry& g
 // (whole_ellipse_height2) with 1 - rho^2 = 1 - s and
 // 1 - rho cos tp = (1 - s)/(1 + rho) + rho (1 - cos tp), both without cancellation.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE PlanePoint radial_whole_ellipse(const CapGeometry& g, double s,
-                                                                   double tp) {
+                                                                   SweepTarget t) {
   const double rho = ::sqrt(s), one_minus_s = 1 - s;
-  const SinCos sc = sin_cos(tp); // tp in [0, pi]
+  const SinCos sc = sin_cos_pi(t.u, t.u_comp); // tp = pi u
   return {rho * g.ax * sc.cos, rho * g.ay * sc.sin,
           whole_ellipse_height2(g, one_minus_s, one_minus_s / (1 + rho) + rho * sc.one_minus_cos)};
 }
@@ -265,7 +265,7 @@ struct RadialHalves {
   // the sector area is linear in the scaled angle: tp = pi u
   NUSSELT_HOST_DEVICE NUSSELT_INLINE static PlanePoint whole(const CapGeometry& g, double s,
                                                              SweepTarget t, int*) {
-    return radial_whole_ellipse(g, s, kPi * t.u);
+    return radial_whole_ellipse(g, s, t);
   }
   NUSSELT_HOST_DEVICE static PlanePoint ellipse_lune(const CapGeometry& g, double s, SweepTarget t,
                                                      int* it) {

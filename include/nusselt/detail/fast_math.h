@@ -74,6 +74,17 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double one_minus_cos_kernel(double x) {
   return w * (0.5 + w * (-1.0 / 24.0 + w * q)); // 1/2!, 1/4!, 1/22! above
 }
 
+// 1 - cos(x) for |x| <= pi/4 (and a little beyond): the series through x^16 (remainder
+// x^18/18! below 1e-17 relative there, 0.06 ulp), evaluated as one_minus_cos_kernel.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double one_minus_cos_quarter_kernel(double x) {
+  const double w = x * x, w2 = w * w;
+  const double a1 = 1.0 / 720.0 + w * (-1.0 / 40320.0);                  // 1/6!, 1/8!
+  const double a2 = 1.0 / 3628800.0 + w * (-1.0 / 479001600.0);          // 1/10!, 1/12!
+  const double a3 = 1.0 / 87178291200.0 + w * (-1.0 / 20922789888000.0); // 1/14!, 1/16!
+  const double q = a1 + w2 * (a2 + w2 * a3);
+  return w * (0.5 + w * (-1.0 / 24.0 + w * q)); // 1/2!, 1/4!
+}
+
 // sin, cos and 1 - cos of one angle.
 struct SinCos {
   double sin, cos, one_minus_cos;
@@ -82,8 +93,28 @@ struct SinCos {
 // sin_cos for 0 <= x <= pi/4 (and a little beyond, where the kernels are as accurate), with
 // no range test or reduction: for the guesses that lie there by construction.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_to_quarter_pi(double x) {
-  const double omc = one_minus_cos_kernel(x);
+  const double omc = one_minus_cos_quarter_kernel(x);
   return {sin_kernel(x), 1 - omc, omc};
+}
+
+// sin, cos and 1 - cos of pi u for u in [0, 1], given u and u_comp = 1 - u, one of them
+// exact and the other the rounded complement (the sweep target's u and u_comp: the radial
+// map's whole-ellipse angle). The reduction is exact, by the turn's symmetries rather than
+// Cody-Waite: v = min(u, 1 - u) from whichever is exact (pi u rounded near pi would leave
+// sin with an absolute error of an ulp of pi), w = min(v, 1/2 - v) (1/2 - v exact for
+// v >= 1/4, Sterbenz), and one kernel evaluation at pi w <= pi/4, then selects: no
+// data-dependent branch (random t mispredicted sin_cos's three half the time).
+// sin(pi v) = sin w' or cos w' (v > 1/4), cos(pi u) = +-cos(pi v) (minus for u > 1/2), and
+// 1 - cos(pi u) = the kernel's 1 - cos, 1 - sin w' (no cancellation: sin w' <= 0.71) or
+// 1 + cos(pi v).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_pi(double u, double u_comp) {
+  // minima as single minsd (u and u_comp are NaN together: min_of's NaN test is not needed)
+  const double v = u_comp < u ? u_comp : u, w = 0.5 - v < v ? 0.5 - v : v;
+  const SinCos k = sin_cos_to_quarter_pi(kPi * w);
+  const bool swap = v > 0.25, back = u_comp < u;
+  const double s = swap ? k.cos : k.sin, c = swap ? k.sin : k.cos; // of pi v
+  const double omc = swap ? 1 - k.sin : k.one_minus_cos;           // 1 - cos(pi v)
+  return {s, negate_if(back, c), back ? 1 + c : omc};
 }
 
 // For |x| <= 3.5 (every angle of the maps lies in [-pi, pi]). x is reduced by n quarter
@@ -102,7 +133,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos(double x) {
   }
   const int n = a < 2.3561944901923448 ? 1 : 2; // 3 pi/4
   const double r = ((a - n * P1) - n * P2) - n * P3;
-  const double sr = sin_kernel(r), omcr = one_minus_cos_kernel(r);
+  const double sr = sin_kernel(r), omcr = one_minus_cos_quarter_kernel(r); // |r| <= pi/4
   // x = pi/2 + r; below 1.2, 1 + sin r would lose a bit: the kernel covers it
   if (n == 1) return {sign * (1 - omcr), -sr, a <= 1.2 ? one_minus_cos_kernel(a) : 1 + sr};
   return {-sign * sr, omcr - 1, 2 - omcr}; // x = pi + r
