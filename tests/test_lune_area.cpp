@@ -52,14 +52,17 @@ Lune lune_area_q(double alpha, double beta, double y) {
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   const double sun = 0.00465;
   // below pi/3 (a^2 <= 3/4) the polynomial form, above pi/4 the series below v = 1/2
-  const std::vector<double> alphas = {sun, 0.05, 0.4, 0.7, 0.785, 0.9, 1.0, 1.047, 1.3, 1.55};
+  const std::vector<double> alphas = {sun,  0.05, 0.4,  0.7, 0.785, 0.9, 1.0, 1.047,
+                                      1.08, 1.16, 1.27, 1.3, 1.45,  1.5, 1.55};
   // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
   const std::vector<double> ratios = {-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.3, 0.8, 0.99};
-  // heights as fractions of yl (v = y / ay), and the switches below
-  const std::vector<double> fractions = {1e-6, 0.01, 0.1, 0.3, 0.45, 0.5, 0.55, 0.7, 0.9, 1.0};
-  // v <= 1/2 and a^2 > 1/2: series; v <= 1/sqrt(2) and a^2 <= 3/4: polynomial; else the closed
-  // form (a^2 <= 3/4) or the regrouping near a = 1
-  double worst_poly = 0, worst_series = 0, worst_closed = 0;
+  // heights as fractions of yl (v = y / ay), up to the cusp where the Newton steps of both
+  // maps' lune inversions end, and the switches below
+  const std::vector<double> fractions = {1e-6, 0.01, 0.1,   0.3,    0.45,    0.5,      0.55, 0.7,
+                                         0.9,  0.99, 0.999, 0.9999, 0.99999, 0.999999, 1.0};
+  // lune_sweep's branches: v <= 1/2 and a^2 > 1/2, or v <= 1/sqrt(2) and cos^2(alpha) < 1/64:
+  // series; v <= 1/sqrt(2): polynomial; else the closed form (a^2 <= 3/4) or the regrouping
+  double worst_poly = 0, worst_series = 0, worst_closed = 0, worst_regrouping = 0;
   int compared = 0;
   for (double a : alphas)
     for (double r : ratios) {
@@ -82,27 +85,35 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double got = detail::lune_sweep_area(g, y);
         const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
-        const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay;
-        if (v <= 0.5 && a2 > 0.5) {
-          EXPECT_LE(ulps, 8.0); // positive series: measured <= 2.1
+        const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay, w = v * v;
+        if (v <= 0.5 ? a2 > 0.5 : w <= 0.5 && g.cos2_alpha < 1.0 / 64) {
+          EXPECT_LE(ulps, 8.0); // positive series: measured <= 2.5
           worst_series = std::max(worst_series, ulps);
-        } else if (v * v <= 0.5 && a2 <= 0.75) {
-          EXPECT_LE(ulps, 8.0); // polynomial: measured <= 3.6
+        } else if (w <= 0.5) {
+          // polynomial: the difference h(w) - a^2 h(a^2 w) keeps 1 - a^2 >= 1/64 of h: measured
+          // <= 3.6 (a^2 <= 3/4) and <= 7.0 at cos^2(alpha) down to 1/64 (it replaced the
+          // regrouping there, whose O(v) terms cancel to O(v^5): 145 ulps near the cusp)
+          EXPECT_LE(ulps, 8.0);
           worst_poly = std::max(worst_poly, ulps);
-        } else {
+        } else if (g.cos2_alpha > 0.25) {
           // a^3 G(v) - G(y) in closed form, now only above v = 1/sqrt(2) (a^2 <= 3/4), cancels
           // by 40 / (18 v^2 (1 - a^2)) <= 18x at most (the v^3 terms): measured <= 18.5 ulps
           // (docs/numerics.md; 110 ulps when it also served 1/2 < v <= 1/sqrt(2))
           EXPECT_LE(ulps, 32.0);
           worst_closed = std::max(worst_closed, ulps);
+        } else {
+          // the regrouping above v = 1/sqrt(2), a^2 > 3/4: its O(v) terms cancel to D's
+          // O(v^5 / 40), up to ~100 ulps of D, a third of A at the cusp of a thin lune
+          EXPECT_LE(ulps, 40.0);
+          worst_regrouping = std::max(worst_regrouping, ulps);
         }
         ++compared;
       }
     }
   EXPECT_GT(compared, 400);
   std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial), %.2f ulps (series), "
-              "%.2f ulps (closed form, regrouping)\n",
-              compared, worst_poly, worst_series, worst_closed);
+              "%.2f ulps (closed form), %.2f ulps (regrouping)\n",
+              compared, worst_poly, worst_series, worst_closed, worst_regrouping);
 }
 
 // The circular segment on a chord 2q (radial_map.h's lune sector area, every radial lune

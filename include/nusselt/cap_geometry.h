@@ -220,24 +220,32 @@ struct LuneSweep {
 // the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), with
 // D = ay^3 G(y/ay) - G(y) (stable_math.h). The v^3 terms of the two G cancel exactly, so D is
 // taken where possible from forms that never contain them (a = ay, v = y/ay, w = v^2):
-// - v <= 1/2, a^2 > 1/2: D's positive series, G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) from the
-//   same loop (no arctan);
-// - v^2 <= 1/2, a^2 <= 3/4: G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D
+// - v <= 1/2, a^2 > 1/2, and v^2 <= 1/2 where cos^2(alpha) = 1 - a^2 < 1/64: D's positive
+//   series, G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) from the same loop (no arctan; at most 29
+//   terms below v = 1/2, 53 up to v^2 = 1/2);
+// - v^2 <= 1/2 elsewhere: G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D
 //   summed in closed form: S_k = (1 - a^(2k-2)) / (1 - a^2) gives
 //   D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)); h grows with w, so the difference keeps at least
-//   1 - a^2 of h(v^2): one bit for a^2 <= 1/2, two up to 3/4;
+//   1 - a^2 of h(v^2): one bit for a^2 <= 1/2, two up to 3/4, six at 1 - a^2 = 1/64 (kept
+//   within 4.6 ulps of A; the regrouping below, which served 1/2 < v <= 1/sqrt(2) for
+//   a^2 > 3/4, cancels its O(v) terms to D's O(v^5): 145 ulps of A near a lune's cusp);
 // - above, a^2 <= 3/4: the closed form a^3 G(v) - G(y), which loses up to ~7 bits
 //   (tests/test_lune_area.cpp; G(y) from the polynomial where y^2 <= 1/2);
-// - above, a^2 > 3/4: the regrouping of scaled_circle_gap_area_difference_near_one.
+// - above, a^2 > 3/4: the regrouping of scaled_circle_gap_area_difference_near_one (up to
+//   ~25 ulps of A near the cusp of a thin lune: docs/numerics.md).
+constexpr double kPolynomialMinCos2 = 1.0 / 64;
+
 NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
   const double a2 = g.ay * g.ay, w = v * v, a3 = a2 * g.ay;
-  if (v <= 0.5 && a2 > 0.5 && g.cos2_alpha > 0) {
+  // the series where the polynomial's difference would lose more than six bits (a -> 1)
+  const bool series = v <= 0.5 ? a2 > 0.5 : w <= 0.5 && g.cos2_alpha < kPolynomialMinCos2;
+  if (series && g.cos2_alpha > 0) {
     const GapSeries sum = gap_series_sums(v, a2);
     const double gv = v * w / 6 + sum.g;
     return {g.kappa * y + g.cos2_alpha * a3 * sum.d - g.ay2_minus_ax * g.ay * gv, v, gv};
   }
-  if (w <= 0.5 && a2 <= 0.75) { // a^2 w <= 1/2 too
+  if (w <= 0.5 && g.cos2_alpha >= kPolynomialMinCos2) { // a^2 w <= 1/2 too
     const double v5 = w * w * v, hv = gap_polynomial_to_half(w), gv = v * w / 6 + v5 * hv;
     const double d = a3 * v5 * (hv - a2 * gap_polynomial_to_half(a2 * w));
     return {g.kappa * y + d - g.ay2_minus_ax * g.ay * gv, v, gv};

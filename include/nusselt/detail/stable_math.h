@@ -101,15 +101,15 @@ NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
   return c / (2 * k + 1);
 }
 
-// The two positive series below v = 1/2, summed together from k = K:
+// The two positive series below v = 1/2 (v^2 = 1/2 for a -> 1), summed together from k = K:
 //   d = sum C_k v^(2k+1) S_k / (2k + 1)   (D(y, a) / ((1 - a^2) a^3), from k = 2)
 //   g = sum C_k v^(2k+1) / (2k + 1)       (G(v) less its first term v^3 / 6)
 // given p = v^(2K+1) and sk = S_K (S_{k+1} = 1 + a^2 S_k), unrolled with the coefficients as
 // literals: no division in the loop (two per term had made it throughput-bound). Stops when
 // a term adds less than 1e-17 of d, tested at every odd k (one term more, below that, costs
 // less than the test on every term: 26 instructions per parallel lune sample); g's terms,
-// relative to g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 26). v <= 1/2
-// needs at most 29 terms; k = 63 is never reached.
+// relative to g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 13). v <= 1/2
+// needs at most 29 terms, v^2 <= 1/2 (lune_sweep, a -> 1) 53; k = 63 is never reached.
 struct GapSeries {
   double d, g;
 };
