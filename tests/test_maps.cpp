@@ -289,8 +289,40 @@ TEST(Maps, InversionIterationsAreBounded) {
     }
   }
   std::printf("max inversion steps: parallel %d, radial %d\n", worst_par, worst_rad);
-  EXPECT_LE(worst_par, 24);
-  EXPECT_LE(worst_rad, 24);
+  // measured 6 and 5 (7 and 7 before the cusp-aware guess and the residual stop)
+  EXPECT_LE(worst_par, 12);
+  EXPECT_LE(worst_rad, 12);
+}
+
+// Near a lune's cusp (t -> 1 and its mirror t -> 0) the sweep area flattens (f' -> 0) and
+// its rounding exceeds what f' can resolve: the guess follows the cusp's law (z^3, not the
+// triangle's z^2: lune_height_guess) and the solve stops where f's noise drives the steps
+// out of the bracket (solve_increasing_curved). Before both, these sweeps took up to 53
+// evaluations (t within an ulp of 1 in double) and 27 (t = 1 - 2^-24).
+TEST(Maps, LuneInversionsNearTheCuspAreShort) {
+  int worst_par = 0, worst_rad = 0, samples = 0;
+  double mean_par = 0;
+  std::vector<double> ts;
+  for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {1 - e, e});
+  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
+    for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
+      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
+      ASSERT_EQ(g.config, Configuration::lune);
+      for (double t : ts)
+        for (double s : {0.0, 0.5}) {
+          int it = 0;
+          parallel_map(g, s, t, &it);
+          worst_par = std::max(worst_par, it);
+          mean_par += it;
+          radial_map(g, s, t, &it);
+          worst_rad = std::max(worst_rad, it);
+          ++samples;
+        }
+    }
+  std::printf("steps near the cusp: parallel max %d (mean %.2f), radial max %d\n", worst_par,
+              mean_par / samples, worst_rad);
+  EXPECT_LE(worst_par, 12);
+  EXPECT_LE(worst_rad, 12);
 }
 
 TEST(Maps, InsideTheSphereIsCosineWeightedHemisphere) {

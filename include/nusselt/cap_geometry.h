@@ -270,13 +270,24 @@ NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, const
   return g.ax * g.ay * (s.v - s.gap_area);
 }
 
-// First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L):
-// the triangle of base yl, yl (1 - sqrt(1 - u)), or area / kappa where that is larger (the
-// width is at most kappa, its value at y = 0, so A(y) <= kappa y: a lower bound of the root).
-// The parallel lune starts there; the radial lune starts from the ray through its chord.
+// First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L),
+// as a distance z below the cusp yl: the triangle of base yl, z = yl sqrt(u_comp), or, near
+// the cusp, the cusp's own law. There ellipse and circle share their tangent, so the width
+// is C z^2 with C = w''(yl) / 2 = (1 / (ay^2 - yl^2)^(3/2) ax ay - 1 / xl^3) / 2
+// = yl^2 cos^2(alpha) / (2 (ay^2 - yl^2) xl^3), and the area above y is u_comp L = C z^3 / 3:
+// z = (3 u_comp L / C)^(1/3), taken where it lies further below the cusp than the
+// triangle's (tested without the cube root; the triangle's sqrt(u_comp) law put the guess
+// too close to the cusp, where f' -> 0 and Newton crawls: up to 27 steps). Then area /
+// kappa where that is larger (the width is at most kappa, its value at y = 0, so
+// A(y) <= kappa y: a lower bound of the root). The parallel lune starts there; the radial
+// lune starts from the ray through its chord.
 NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
                                                     double u_comp) {
-  return max_of(g.yl * (1 - ::sqrt(u_comp)), area / g.kappa);
+  double z = g.yl * ::sqrt(u_comp);
+  const double cusp = 6 * u_comp * g.half_lune * g.ay2_minus_yl2 * (g.xl * g.xl * g.xl);
+  const double scale = g.yl * g.yl * g.cos2_alpha; // z^3 = cusp / scale on the cusp's law
+  if (z * z * z * scale < cusp) z = cube_root(cusp / scale);
+  return max_of(g.yl - z, area / g.kappa);
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:

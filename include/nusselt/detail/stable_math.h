@@ -217,6 +217,9 @@ struct Solve {
 constexpr int kMaxSolveIterations = 100;
 // Both solves stop when the step (or the bracket) is below 8 ulp of double.
 constexpr double kSolveStop = 8 * 2.220446049250313e-16;
+// ... or when a step leaves the bracket from an f(x) within 64 ulps of the target (f's own
+// rounding: the sweep areas are within 36 ulps, docs/numerics.md).
+constexpr double kResidualStop = 64 * 2.220446049250313e-16;
 
 // Converged without one more evaluation: steps at least quadratically convergent (each
 // at most 2^-10 of the one before) predict the error left after the step h_n as
@@ -269,7 +272,8 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
   if (!(target > f_lo)) return {lo, 0};
   if (!(target < f_hi)) return {hi, 0};
   if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
-  double prev = 0; // the last Newton/Halley step's length
+  double prev = 0;                                     // the last Newton/Halley step's length
+  const double residual_stop = kResidualStop * target; // target > f_lo >= 0
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
     double d = 0, dd = 0;
     const double r = fn(x, &d, &dd) - target;
@@ -286,8 +290,15 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
       const double corr = 1 - step * dd / (2 * d);
       if (corr > 0.5 && corr < 2) step /= corr;
     }
-    const StepEnd e = end_of_step(x, x - step, lo, hi, &prev);
+    const double xn = x - step;
+    const StepEnd e = end_of_step(x, xn, lo, hi, &prev);
     if (e.done) return {e.x, i};
+    // A step out of the bracket from an f(x) within f's own rounding of the target: f is
+    // too flat here (f' -> 0 at a cusp) for its rounding to tell x apart to 8 ulps, its
+    // noise drives the step, and the bisections that follow would only chase it until the
+    // bracket closed (up to ~50 evaluations near a lune's cusp). x is a root to the
+    // precision of f.
+    if (!(xn > lo && xn < hi) && ::fabs(r) <= residual_stop) return {x, i};
     x = e.x;
   }
   return {x, kMaxSolveIterations};
