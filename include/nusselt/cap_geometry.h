@@ -273,7 +273,7 @@ NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, const
 // First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L),
 // as a distance z below the cusp yl: the triangle of base yl, z = yl sqrt(u_comp), or, near
 // the cusp, the cusp's own law. There ellipse and circle share their tangent, so the width
-// is C z^2 with C = w''(yl) / 2 = (1 / (ay^2 - yl^2)^(3/2) ax ay - 1 / xl^3) / 2
+// is C z^2 with C = w''(yl) / 2 = (ax ay / (ay^2 - yl^2)^(3/2) - 1 / xl^3) / 2
 // = yl^2 cos^2(alpha) / (2 (ay^2 - yl^2) xl^3), and the area above y is u_comp L = C z^3 / 3:
 // z = (3 u_comp L / C)^(1/3), taken where it lies further below the cusp than the
 // triangle's (tested without the cube root; the triangle's sqrt(u_comp) law put the guess

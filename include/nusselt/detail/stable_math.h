@@ -218,7 +218,7 @@ constexpr int kMaxSolveIterations = 100;
 // Both solves stop when the step (or the bracket) is below 8 ulp of double.
 constexpr double kSolveStop = 8 * 2.220446049250313e-16;
 // ... or when a step leaves the bracket from an f(x) within 64 ulps of the target (f's own
-// rounding: the sweep areas are within 36 ulps, docs/numerics.md).
+// rounding: the sweep areas measured within 36 ulps, docs/numerics.md).
 constexpr double kResidualStop = 64 * 2.220446049250313e-16;
 
 // Converged without one more evaluation: steps at least quadratically convergent (each
