@@ -168,7 +168,7 @@ TEST(Geometry, EverySetUpWritesEveryField) {
     expect_every_field_written(
         [&](CapGeometry& g) { ASSERT_EQ(detail::set_up_local(g, c.alpha, c.beta), Status::ok); },
         c.config);
-    // the world-space set-ups' form: sines and cosines, half-angle sines computed inside
+    // the world-space set-ups' form: sines and cosines, the difference of the angles from them
     const double sa = std::sin(c.alpha), ca = std::cos(c.alpha);
     const double sb = std::sin(c.beta), cb = std::cos(c.beta);
     // with and without the radial map's own fields, and with the ellipse+lune's alone
@@ -176,7 +176,7 @@ TEST(Geometry, EverySetUpWritesEveryField) {
       expect_every_field_written(
           [&](CapGeometry& g) {
             detail::build_cap_geometry(g, sa, ca, sb, cb, detail::sin_difference(sa, ca, sb, cb),
-                                       nullptr, map);
+                                       map);
           },
           c.config);
       expect_every_field_written(

@@ -88,18 +88,18 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
         const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay, w = v * v;
         if (v <= 0.5 ? a2 > 0.5 : w <= 0.5 && g.cos2_alpha < 1.0 / 64) {
-          // positive series: measured <= 4.2 (2.5 before the near-cusp heights)
+          // positive series: measured <= 4.0 (2.5 before the near-cusp heights)
           EXPECT_LE(ulps, 8.0);
           worst_series = std::max(worst_series, ulps);
         } else if (w <= 0.5) {
           // polynomial: the difference h(w) - a^2 h(a^2 w) keeps 1 - a^2 >= 1/64 of h: measured
-          // <= 4.6 here, 7.0 on a denser sweep down to cos^2(alpha) = 1/64 (it replaced the
+          // <= 3.5 here, 6.5 on a denser sweep down to cos^2(alpha) = 1/64 (it replaced the
           // regrouping for a^2 > 3/4, whose O(v) terms cancel to O(v^5): 145 ulps near the cusp)
           EXPECT_LE(ulps, 8.0);
           worst_poly = std::max(worst_poly, ulps);
         } else if (g.cos2_alpha > 0.25) {
           // a^3 G(v) - G(y) in closed form, now only above v = 1/sqrt(2) (a^2 <= 3/4), cancels
-          // by 40 / (18 v^2 (1 - a^2)) <= 18x at most (the v^3 terms): measured <= 21.7 ulps
+          // by 40 / (18 v^2 (1 - a^2)) <= 18x at most (the v^3 terms): measured <= 22.4 ulps
           // (18.5 before the near-cusp heights; docs/numerics.md; 110 ulps when it also served
           // 1/2 < v <= 1/sqrt(2))
           EXPECT_LE(ulps, 32.0);
@@ -107,7 +107,7 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         } else {
           // the regrouping above v = 1/sqrt(2), a^2 > 3/4: its O(v) terms cancel to D's
           // O(v^5 / 40), up to ~100 ulps of D, a third of A at the cusp of a thin lune: measured
-          // <= 25.5 here, 35.4 on a denser sweep
+          // <= 26.3 here, 34.2 on a denser sweep
           EXPECT_LE(ulps, 40.0);
           worst_regrouping = std::max(worst_regrouping, ulps);
         }

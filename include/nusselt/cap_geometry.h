@@ -227,12 +227,12 @@ struct LuneSweep {
 //   summed in closed form: S_k = (1 - a^(2k-2)) / (1 - a^2) gives
 //   D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)); h grows with w, so the difference keeps at least
 //   1 - a^2 of h(v^2): one bit for a^2 <= 1/2, two up to 3/4, six at 1 - a^2 = 1/64 (kept
-//   within 4.6 ulps of A; the regrouping below, which served 1/2 < v <= 1/sqrt(2) for
+//   within 6.5 ulps of A; the regrouping below, which served 1/2 < v <= 1/sqrt(2) for
 //   a^2 > 3/4, cancels its O(v) terms to D's O(v^5): 145 ulps of A near a lune's cusp);
 // - above, a^2 <= 3/4: the closed form a^3 G(v) - G(y), which loses up to ~7 bits
 //   (tests/test_lune_area.cpp; G(y) from the polynomial where y^2 <= 1/2);
 // - above, a^2 > 3/4: the regrouping of scaled_circle_gap_area_difference_near_one (up to
-//   ~25 ulps of A near the cusp of a thin lune: docs/numerics.md).
+//   ~35 ulps of A near the cusp of a thin lune: docs/numerics.md).
 constexpr double kPolynomialMinCos2 = 1.0 / 64;
 
 NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) {

@@ -21,45 +21,21 @@ NUSSELT_HOST_DEVICE inline Map sampling_map(Map map, Configuration c) {
 
 namespace detail {
 
-// sin(d), and the half-angle sines h = sin(d/2), hp = sin((alpha + |beta|)/2), of the angle
-// difference d = alpha - |beta|: they carry every difference of nearly equal angles.
-struct AngleDifference {
-  double sin_d, h, hp;
-};
-
-// From exact angles (the local-frame set-up): alpha - |beta| is exact when small.
-NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double alpha, double beta) {
-  const double ab = ::fabs(beta);
-  return {sin_cos(alpha - ab).sin, sin_cos((alpha - ab) / 2).sin, sin_cos((alpha + ab) / 2).sin};
-}
-
-// sin(alpha - |beta|) from sines and cosines: the sign decides the configuration.
+// sin(alpha - |beta|) from sines and cosines: the sign decides the configuration (the
+// local-frame set-up takes it from the exact difference of its angles instead: exact when
+// small). Every other difference of nearly equal angles follows from it with no cancellation
+// (build_partial_geometry).
 NUSSELT_HOST_DEVICE inline double sin_difference(double sa, double ca, double sb, double cb) {
   return sa * cb - ca * ::fabs(sb);
 }
 
-// The half-angle sines from sines and cosines (world-space set-ups, which know these and not
-// exact angles: an angle rounded near pi/2 does not determine its tiny cosine, and mixing
-// the two forms put the tangency point off the unit circle). d in [-pi/2, pi/2], so
-// cos d >= 0 and sin(d/2) = sin d / sqrt(2 (1 + cos d)); alpha + |beta| in [0, pi].
-NUSSELT_HOST_DEVICE inline AngleDifference angle_difference(double sa, double ca, double sb,
-                                                            double cb) {
-  const double asb = ::fabs(sb);
-  const double sd = sa * cb - ca * asb, cd = ca * cb + sa * asb;
-  const double sp = sa * cb + ca * asb, cp = ca * cb - sa * asb;
-  const double hp = cp > 0 ? sp / ::sqrt(2 * (1 + cp)) : ::sqrt((1 - cp) / 2);
-  return {sd, sd / ::sqrt(2 * (1 + cd)), hp};
-}
-
 // The set-up proper, in place, from the sines and cosines of valid angles (sa, ca >= 0,
 // cb >= 0) and sin(alpha - |beta|), whose sign decides the configuration (one consistent
-// description). ad gives the half-angle sines; null: from the sines and cosines, and only
-// where the configuration uses them. A fully visible cap needs no transcendental function;
+// description). A fully visible cap needs no transcendental function;
 // the partial configurations compute their tangency point and areas here, once, and the
 // radial map's own fields only where `map` samples them with the radial map (sampling_map;
 // elsewhere CapGeometry::radial_left_out).
-NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       Map map);
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, Map map, double kappa);
 
 // The radial map's own fields, zero. left_out: a partial configuration's, not computed (the
 // radial map then computes them for each call); false where zero is their value.
@@ -79,10 +55,12 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void clear_partial(CapGeometry& g) {
 
 // Writes every field of g (which may be default-initialised: see CapGeometry), for the map
 // that will sample it (the radial map's own fields only where that map reads them).
+// kappa = 1 - cos(alpha - |beta|) where the caller knows it more exactly than sin_d gives it
+// (the local set-up, from the exact half difference of its angles); negative: from sin_d.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, double sa, double ca,
                                                            double sb, double cb, double sin_d,
-                                                           const AngleDifference* ad,
-                                                           Map map = Map::radial) {
+                                                           Map map = Map::radial,
+                                                           double kappa = -1) {
   g.sin_alpha = sa;
   g.cos_alpha = ca;
   g.sin_beta = sb;
@@ -112,8 +90,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE void build_cap_geometry(CapGeometry& g, doubl
     clear_partial(g);
     return;
   }
-  const AngleDifference a = ad ? *ad : angle_difference(sa, ca, sb, cb);
-  build_partial_geometry(g, a.h, a.hp, map);
+  build_partial_geometry(g, map, kappa);
 }
 
 // The radial map's own fields of a partial configuration, from the shared ones: the angles
@@ -144,16 +121,19 @@ NUSSELT_HOST_DEVICE inline void set_radial_fields(CapGeometry& g) {
 
 // Partial visibility: the ellipse touches the unit circle at (xl, +-yl). Out of line: the
 // fully visible set-up stays small enough to inline.
-NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, double h, double hp,
-                                                       Map map) {
+NUSSELT_HOST_DEVICE inline void build_partial_geometry(CapGeometry& g, Map map, double kappa) {
   const double sa = g.sin_alpha, ca = g.cos_alpha, sb = g.sin_beta, cb = g.cos_beta;
   const double sin_d = g.sin_alpha_minus_abs_beta;
   g.config = sb >= 0 ? Configuration::ellipse_lune : Configuration::lune;
-  g.kappa = 2 * h * h; // 1 - cos(alpha - |beta|)
-  // sin(a) - |sin(b)| = (cos b - cos a)(cos b + cos a)/(sin a + |sin b|), cos b - cos a = 2 hp h
-  g.ay2_minus_ax = sa * 2 * hp * h * (cb + ca) / (sa + g.abs_sin_beta);
-  // alpha + |beta| may approach pi, where the sine of the rounded sum loses digits
+  // the sine and cosine of alpha + |beta| and the cosine of alpha - |beta| are sums of
+  // non-negative terms (alpha + |beta| may approach pi, where the sine of a rounded sum would
+  // lose digits), so every difference below is a product of accurate factors and sin_d:
   const double sin_alpha_plus_abs_beta = sa * cb + ca * g.abs_sin_beta;
+  const double cos_d = ca * cb + sa * g.abs_sin_beta;
+  // 1 - cos(alpha - |beta|) = sin^2 d / (1 + cos d)
+  g.kappa = kappa >= 0 ? kappa : sin_d * sin_d / (1 + cos_d);
+  // ay^2 - ax = sin(a) (sin(a) - |sin(b)|), sin^2 a - sin^2 b = sin(a - |b|) sin(a + |b|)
+  g.ay2_minus_ax = sa * (sin_d * sin_alpha_plus_abs_beta) / (sa + g.abs_sin_beta);
   g.xl = ca / cb;
   // yl = sqrt(sin(alpha - beta) sin(alpha + beta)) / cos(beta)
   g.yl = min_of(g.ay, ::sqrt(sin_d * sin_alpha_plus_abs_beta) / cb);
@@ -194,8 +174,9 @@ NUSSELT_HOST_DEVICE inline Status set_up_local(CapGeometry& g, double alpha, dou
   const Status st = check_angles(&alpha, &beta);
   if (st != Status::ok) return st;
   const SinCos a = sin_cos(alpha), b = sin_cos(beta);
-  const AngleDifference ad = angle_difference(alpha, beta);
-  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, ad.sin_d, &ad, map);
+  const double d = alpha - ::fabs(beta); // exact where small
+  const double h = sin_cos(d / 2).sin;   // 1 - cos d = 2 sin^2(d/2): one rounding less
+  build_cap_geometry(g, a.sin, a.cos, b.sin, b.cos, sin_cos(d).sin, map, 2 * h * h);
   return st;
 }
 
@@ -218,7 +199,7 @@ NUSSELT_HOST_DEVICE inline CapGeometry make_cap_geometry(double alpha, double be
 // whole sphere of directions uniformly (solid angle 4 pi).
 namespace detail {
 NUSSELT_HOST_DEVICE inline void set_up_inside(CapGeometry& g) {
-  build_cap_geometry(g, 1, 0, 1, 0, 0, nullptr); // alpha = beta = pi/2, exactly
+  build_cap_geometry(g, 1, 0, 1, 0, 0); // alpha = beta = pi/2, exactly
   g.config = Configuration::inside;
   g.one_minus_cos_alpha = 2;
   g.solid_angle = 4 * kPi;

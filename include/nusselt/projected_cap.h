@@ -353,7 +353,7 @@ private:
     const double na = detail::near_unit_inverse_length(sa * sa + ca2);
     const double sb = sb0 * nb, cb = cb0 * nb, sna = sa * na, cna = ca * na;
     detail::build_cap_geometry(geo_, sna, cna, sb, cb, detail::sin_difference(sna, cna, sb, cb),
-                               nullptr, map);
+                               map);
     check_representable();
   }
 
