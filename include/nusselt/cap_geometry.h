@@ -238,17 +238,19 @@ constexpr double kPolynomialMinCos2 = 1.0 / 64;
 NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) {
   const double v = detail::min_of(1.0, y / g.ay);
   const double a2 = g.ay * g.ay, w = v * v, a3 = a2 * g.ay;
-  // the series where the polynomial's difference would lose more than six bits (a -> 1)
-  const bool series = v <= 0.5 ? a2 > 0.5 : w <= 0.5 && g.cos2_alpha < kPolynomialMinCos2;
-  if (series && g.cos2_alpha > 0) {
-    const GapSeries sum = gap_series_sums(v, a2);
-    const double gv = v * w / 6 + sum.g;
-    return {g.kappa * y + g.cos2_alpha * a3 * sum.d - g.ay2_minus_ax * g.ay * gv, v, gv};
-  }
-  if (w <= 0.5 && g.cos2_alpha >= kPolynomialMinCos2) { // a^2 w <= 1/2 too
-    const double v5 = w * w * v, hv = gap_polynomial_to_half(w), gv = v * w / 6 + v5 * hv;
-    const double d = a3 * v5 * (hv - a2 * gap_polynomial_to_half(a2 * w));
-    return {g.kappa * y + d - g.ay2_minus_ax * g.ay * gv, v, gv};
+  if (w <= 0.5) { // a^2 w <= 1/2 too
+    // the series above a^2 = 1/2 below v = 1/2, and up to w = 1/2 where the polynomial's
+    // difference would lose more than six bits (a -> 1)
+    if (!(a2 > 0.5 && (v <= 0.5 || g.cos2_alpha < kPolynomialMinCos2))) {
+      const double v5 = w * w * v, hv = gap_polynomial_to_half(w), gv = v * w / 6 + v5 * hv;
+      const double d = a3 * v5 * (hv - a2 * gap_polynomial_to_half(a2 * w));
+      return {g.kappa * y + d - g.ay2_minus_ax * g.ay * gv, v, gv};
+    }
+    if (g.cos2_alpha > 0) { // a = 1: D = 0, from the regrouping below
+      const GapSeries sum = gap_series_sums(v, a2);
+      const double gv = v * w / 6 + sum.g;
+      return {g.kappa * y + g.cos2_alpha * a3 * sum.d - g.ay2_minus_ax * g.ay * gv, v, gv};
+    }
   }
   if (g.cos2_alpha > 0.25) {
     const double gv = circle_gap_area(v);

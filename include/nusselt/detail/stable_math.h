@@ -235,18 +235,24 @@ NUSSELT_HOST_DEVICE inline bool converged_by_prediction(double step, double prev
 // The end of a step of both solves, from x to the proposed xn inside the bracket [lo, hi]
 // already shrunk by f(x): done (result x) when the step is below 8 ulp (the result is then at
 // rounding level), when the steps so far predict an error below 1/16 ulp after this one, or
-// when the bracket has closed; else the next point (xn, or the bisection where xn left the
-// bracket) and the step length for the next prediction (0 after a bisection).
+// when the bracket has closed, or when xn left the bracket from an f(x) within f's own
+// rounding of the target (at_rounding: f is too flat there, f' -> 0 at a cusp, for its
+// rounding to tell x apart to 8 ulps; its noise drove the step, and the bisections that
+// followed would only chase it until the bracket closed, up to ~50 evaluations near a
+// lune's cusp: x is a root to the precision of f); else the next point (xn, or the
+// bisection where xn left the bracket) and the step length for the next prediction (0 after
+// a bisection).
 struct StepEnd {
   bool done;
   double x;
 };
 
 NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, double lo, double hi,
-                                                       double* prev) {
+                                                       bool at_rounding, double* prev) {
   const double h = ::fabs(xn - x);
   if (h <= kSolveStop * ::fabs(x)) return {true, min_of(hi, max_of(lo, xn))};
-  if (!(xn > lo && xn < hi)) {
+  const bool left = !(xn > lo && xn < hi);
+  if (left) {
     xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
     *prev = 0;
   } else if (converged_by_prediction(h, *prev, xn)) {
@@ -255,6 +261,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, doub
     *prev = h;
   }
   if (!(hi - lo > kSolveStop * ::fabs(xn))) return {true, xn}; // bracket closed
+  if (left && at_rounding) return {true, x};
   return {false, xn};
 }
 
@@ -290,15 +297,8 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
       const double corr = 1 - step * dd / (2 * d);
       if (corr > 0.5 && corr < 2) step /= corr;
     }
-    const double xn = x - step;
-    const StepEnd e = end_of_step(x, xn, lo, hi, &prev);
+    const StepEnd e = end_of_step(x, x - step, lo, hi, ::fabs(r) <= residual_stop, &prev);
     if (e.done) return {e.x, i};
-    // A step out of the bracket from an f(x) within f's own rounding of the target: f is
-    // too flat here (f' -> 0 at a cusp) for its rounding to tell x apart to 8 ulps, its
-    // noise drives the step, and the bisections that follow would only chase it until the
-    // bracket closed (up to ~50 evaluations near a lune's cusp). x is a root to the
-    // precision of f.
-    if (!(xn > lo && xn < hi) && ::fabs(r) <= residual_stop) return {x, i};
     x = e.x;
   }
   return {x, kMaxSolveIterations};
