@@ -90,10 +90,9 @@ TYPED_TEST_P(WorldTyped, DistantLightMatchesLocal) {
 
 // A set-up for one map (Map::parallel or Map::cone: the radial map's own fields left out;
 // Map::hybrid: the lune's left out) is the set-up for any map, but for those fields: every
-// map samples, inverts and weighs
-// its caps bit for bit alike, the radial map completing the fields for each call. Sphere,
-// sun and local set-ups over every configuration, sun-sized and near-hemisphere caps, the
-// inside of a sphere and invisible caps.
+// map samples, inverts and weighs its caps bit for bit alike, the radial map completing the
+// fields for each call. Sphere, sun and local set-ups over every configuration, sun-sized
+// and near-hemisphere caps, the inside of a sphere and invisible caps.
 template <class T>
 void expect_map_set_up_matches(const ProjectedCap<T>& any, const ProjectedCap<T>& one,
                                Map set_up_for, int* partial) {
