@@ -325,6 +325,34 @@ TEST(Maps, LuneInversionsNearTheCuspAreShort) {
   EXPECT_LE(worst_rad, 12);
 }
 
+// Near t = 1/2 the target area is tiny and the root lies next to the lune's horizontal ray,
+// which the radial lune names x = -pi/2 where its cusp is nearer the vertical: the doubles
+// there are 2.2e-16 apart, the root lies within rounding of the bracket's end and every
+// Newton step overshoots it. False position (the bracket's ends have known residuals) ends
+// the solve there; bisection took 20 evaluations to close the bracket (t = 1/2 + 2^-53).
+TEST(Maps, LuneInversionsNextToTheHorizontalRayAreShort) {
+  int worst_par = 0, worst_rad = 0;
+  std::vector<double> ts;
+  for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {0.5 + e, 0.5 - e / 2});
+  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 0.94, 1.08, 1.23, 1.35, 1.5})
+    for (double ratio : {-0.999, -0.95, -0.877, -0.8, -0.5, -0.2, -0.01}) {
+      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
+      ASSERT_EQ(g.config, Configuration::lune);
+      for (double t : ts)
+        for (double s : {0.0, 0.5}) {
+          int it = 0;
+          parallel_map(g, s, t, &it);
+          worst_par = std::max(worst_par, it);
+          radial_map(g, s, t, &it);
+          worst_rad = std::max(worst_rad, it);
+        }
+    }
+  std::printf("steps next to the horizontal ray: parallel max %d, radial max %d\n", worst_par,
+              worst_rad);
+  EXPECT_LE(worst_par, 12);
+  EXPECT_LE(worst_rad, 12);
+}
+
 TEST(Maps, InsideTheSphereIsCosineWeightedHemisphere) {
   const auto cap = ProjectedCap<double>::sphere({0, 0, 0}, 2.0, {0.5, 0, 0}, {0, 0, 1});
   ASSERT_EQ(cap.configuration(), Configuration::inside);

@@ -232,44 +232,69 @@ NUSSELT_HOST_DEVICE inline bool converged_by_prediction(double step, double prev
   return prev > 0 && r <= 0x1p-10 && step * r * r <= 0x1p-56 * ::fabs(x);
 }
 
-// The end of a step of both solves, from x to the proposed xn inside the bracket [lo, hi]
-// already shrunk by f(x): done (result x) when the step is below 8 ulp (the result is then at
+// The bracket of a solve, with f - target at its ends (r_lo < 0 < r_hi; r_hi may be
+// infinite where f(hi) is not known).
+struct Bracket {
+  double lo, hi, r_lo, r_hi;
+};
+
+// Where a step left the bracket: false position, the secant through the bracket's ends,
+// whose residuals are known (a root within rounding of an end, where every Newton step
+// overshoots that end, is then one step away, not the ~20 bisections that would close the
+// bracket on it); after a false position whose Newton step left the bracket again, or
+// where f(hi) is not known, the midpoint (false position alone can stall at one end).
+NUSSELT_HOST_DEVICE inline double fallback_point(const Bracket& b, bool bisect) {
+  const double mid = b.lo + (b.hi - b.lo) / 2;
+  if (bisect) return mid;
+  const double xs = b.lo - b.r_lo * ((b.hi - b.lo) / (b.r_hi - b.r_lo));
+  return xs >= b.lo && xs <= b.hi ? xs : mid; // also catches r_hi = inf and NaN
+}
+
+// The end of a step of both solves, from x to the proposed xn inside the bracket b already
+// shrunk by f(x): done (result x) when the step is below 8 ulp (the result is then at
 // rounding level), when the steps so far predict an error below 1/16 ulp after this one, or
 // when the bracket has closed, or when xn left the bracket from an f(x) within f's own
 // rounding of the target (at_rounding: f is too flat there, f' -> 0 at a cusp, for its
-// rounding to tell x apart to 8 ulps; its noise drove the step, and the bisections that
+// rounding to tell x apart to 8 ulps; its noise drove the step, and the steps that
 // followed would only chase it until the bracket closed, up to ~50 evaluations near a
-// lune's cusp: x is a root to the precision of f); else the next point (xn, or the
-// bisection where xn left the bracket) and the step length for the next prediction (0 after
-// a bisection).
+// lune's cusp: x is a root to the precision of f); else the next point (xn, or
+// fallback_point where xn left the bracket) and the step length for the next prediction
+// (0 after a fallback).
 struct StepEnd {
   bool done;
   double x;
 };
 
-NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, double lo, double hi,
-                                                       bool at_rounding, double* prev) {
+// The last Newton/Halley step's length (0: none yet, or a fallback) and whether the last
+// point was a fallback_point.
+struct LastStep {
+  double length;
+  bool fell_back;
+};
+
+NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, const Bracket& b,
+                                                       bool at_rounding, LastStep* prev) {
   const double h = ::fabs(xn - x);
-  if (h <= kSolveStop * ::fabs(x)) return {true, min_of(hi, max_of(lo, xn))};
-  const bool left = !(xn > lo && xn < hi);
+  if (h <= kSolveStop * ::fabs(x)) return {true, min_of(b.hi, max_of(b.lo, xn))};
+  const bool left = !(xn > b.lo && xn < b.hi);
   if (left) {
-    xn = lo + (hi - lo) / 2; // also catches d == 0 and NaN
-    *prev = 0;
-  } else if (converged_by_prediction(h, *prev, xn)) {
+    xn = fallback_point(b, prev->fell_back); // also catches d == 0 and NaN
+    *prev = {0, true};
+  } else if (converged_by_prediction(h, prev->length, xn)) {
     return {true, xn};
   } else {
-    *prev = h;
+    *prev = {h, false};
   }
-  if (!(hi - lo > kSolveStop * ::fabs(xn))) return {true, xn}; // bracket closed
+  if (!(b.hi - b.lo > kSolveStop * ::fabs(xn))) return {true, xn}; // bracket closed
   if (left && at_rounding) return {true, x};
   return {false, xn};
 }
 
 // Solve f(x) = target for an increasing f on [lo, hi] with Newton's method inside a
-// bracket that shrinks at every step; a step leaving the bracket is replaced by
-// bisection, so it cannot cycle. Stops when the step is below 8 ulp of x: the result is
-// at double precision, not at a tolerance. fn(x, &dfdx, &d2fdx2) returns f(x); a
-// non-zero second derivative turns the Newton step into Halley's.
+// bracket that shrinks at every step; a step leaving the bracket is replaced by false
+// position or bisection (fallback_point), so it cannot cycle. Stops when the step is below
+// 8 ulp of x: the result is at double precision, not at a tolerance. fn(x, &dfdx, &d2fdx2)
+// returns f(x); a non-zero second derivative turns the Newton step into Halley's.
 // f_lo = f(lo) and f_hi = f(hi) when known: targets at or beyond them return the end
 // point at once (where f' vanishes, e.g. at a cusp, Newton would only crawl there).
 template <class Fn>
@@ -279,16 +304,17 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
   if (!(target > f_lo)) return {lo, 0};
   if (!(target < f_hi)) return {hi, 0};
   if (!(x > lo && x < hi)) x = lo + (hi - lo) / 2;
-  double prev = 0;                                     // the last Newton/Halley step's length
+  Bracket b{lo, hi, f_lo - target, f_hi - target};
+  LastStep prev{0, false};
   const double residual_stop = kResidualStop * target; // target > f_lo >= 0
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
     double d = 0, dd = 0;
     const double r = fn(x, &d, &dd) - target;
     if (r == 0) return {x, i};
     if (r < 0)
-      lo = x;
+      b.lo = x, b.r_lo = r;
     else
-      hi = x;
+      b.hi = x, b.r_hi = r;
     double step = r / d;
     if (dd != 0) {
       // Halley: the Newton step divided by 1 - f f'' / (2 f'^2) (cubic convergence). The
@@ -297,7 +323,7 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
       const double corr = 1 - step * dd / (2 * d);
       if (corr > 0.5 && corr < 2) step /= corr;
     }
-    const StepEnd e = end_of_step(x, x - step, lo, hi, ::fabs(r) <= residual_stop, &prev);
+    const StepEnd e = end_of_step(x, x - step, b, ::fabs(r) <= residual_stop, &prev);
     if (e.done) return {e.x, i};
     x = e.x;
   }
