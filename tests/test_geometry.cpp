@@ -407,76 +407,72 @@ TEST(FastMath, MinMaxFollowFminFmax) {
 }
 
 // Stopping where the steps predict an error below 1/16 ulp (converged_by_prediction) still
-// returns the root to the rounding of f: Kepler's w + sin w = c, against a 64-bit root.
+// returns the root to the rounding of f, with Newton's steps and with taylor_step's third-
+// and fourth-order ones: Kepler's w + sin w = c, against a 64-bit root.
 TEST(Solve, PredictedStopReturnsTheRootToAnUlp) {
   using nusselt::detail::Solve;
-  double worst_newton = 0, worst_halley = 0;
-  long steps = 0;
+  double worst[3] = {0, 0, 0};
+  long steps[3] = {0, 0, 0};
   for (int k = 1; k < 2000; ++k) {
     const double c = (nusselt::kHalfPi + 1) * k / 2000;
     long double ref = c / 2;
     for (int i = 0; i < 60; ++i) ref -= (ref + sinl(ref) - c) / (1 + cosl(ref));
-    const Solve n = nusselt::detail::solve_increasing_curved( // f'' = 0: Newton
-        [](double w, double* d, double*) {
-          *d = 1 + std::cos(w);
-          return w + std::sin(w);
-        },
-        c, 0.0, nusselt::kHalfPi, c / 2);
-    const Solve h = nusselt::detail::solve_increasing_curved(
-        [](double w, double* d, double* dd) {
-          *d = 1 + std::cos(w);
-          *dd = -std::sin(w);
-          return w + std::sin(w);
-        },
-        c, 0.0, nusselt::kHalfPi, c / 2);
     const double ulp = std::nextafter(double(ref), 2.0) - double(ref);
-    worst_newton = std::max(worst_newton, double(std::fabs(n.x - ref) / ulp));
-    worst_halley = std::max(worst_halley, double(std::fabs(h.x - ref) / ulp));
-    steps += h.iterations;
+    for (int order = 0; order < 3; ++order) {
+      const Solve s = nusselt::detail::solve_increasing_curved(
+          [order](double w, double* d, double* dd, double* ddd) {
+            *d = 1 + std::cos(w);
+            if (order >= 1) *dd = -std::sin(w);
+            if (order >= 2) *ddd = -std::cos(w);
+            return w + std::sin(w);
+          },
+          c, 0.0, nusselt::kHalfPi, c / 2);
+      worst[order] = std::max(worst[order], double(std::fabs(s.x - ref) / ulp));
+      steps[order] += s.iterations;
+    }
   }
-  // f rounds to an ulp of c and f' is in [1, 2]: the root is determined to about an ulp; measured
-  // 1.50 / 1.60 (1.46 / 1.41 stopping on the 8-ulp step only)
-  EXPECT_LE(worst_newton, 2.0);
-  EXPECT_LE(worst_halley, 2.0);
-  EXPECT_LE(double(steps) / 1999, 3.0); // measured 2.63 (3.31 without the predicted stop)
-  std::printf("predicted stop: worst %.2f / %.2f ulps (Newton / Halley), Halley %.3f steps\n",
-              worst_newton, worst_halley, double(steps) / 1999);
+  // f rounds to an ulp of c and f' is in [1, 2]: the root is determined to about an ulp;
+  // measured 1.50 / 1.54 / 1.47 ulps (Newton / third / fourth order), 3.38 / 2.62 / 2.41
+  // steps (Halley's own third-order step: 2.63; 3.31 without the predicted stop)
+  for (int order = 0; order < 3; ++order) EXPECT_LE(worst[order], 2.0) << "order " << order;
+  EXPECT_LT(steps[2], steps[1]);
+  EXPECT_LT(steps[1], steps[0]);
+  EXPECT_LE(double(steps[2]) / 1999, 2.5);
+  std::printf("predicted stop: worst %.2f / %.2f / %.2f ulps, %.3f / %.3f / %.3f steps (Newton "
+              "/ third / fourth order)\n",
+              worst[0], worst[1], worst[2], double(steps[0]) / 1999, double(steps[1]) / 1999,
+              double(steps[2]) / 1999);
 }
 
-// The curved (Halley) solve reaches the Newton solve's root, to the stopping rule's 8 ulp,
-// in fewer steps; a wrong curvature costs steps, never the root.
-TEST(Solve, HalleyReachesTheNewtonRootInFewerSteps) {
+// The higher-order steps (taylor_step) reach the Newton solve's root, to the stopping rule's
+// 8 ulp, in fewer steps; wrong derivatives cost steps, never the root.
+TEST(Solve, HigherOrderStepsReachTheNewtonRootInFewerSteps) {
   using nusselt::detail::Solve;
   const auto f = [](double x) { return x * x * x + 0.01 * x; }; // increasing, flat near 0
-  long newton_steps = 0, halley_steps = 0;
+  // f', then f'' and f''' as given (the last two rows wrong in sign and size)
+  const double derivatives[5][2] = {{0, 0}, {6, 0}, {6, 6}, {-1e3, 0}, {6, -1e4}};
+  long steps[5] = {0, 0, 0, 0, 0};
   for (int k = 1; k < 1000; ++k) {
     const double target = f(2.0) * k / 1000;
-    const Solve n = nusselt::detail::solve_increasing_curved( // f'' = 0: Newton
-        [&](double x, double* d, double*) {
-          *d = 3 * x * x + 0.01;
-          return f(x);
-        },
-        target, 0.0, 2.0, 1.0);
-    const Solve h = nusselt::detail::solve_increasing_curved(
-        [&](double x, double* d, double* dd) {
-          *d = 3 * x * x + 0.01;
-          *dd = 6 * x;
-          return f(x);
-        },
-        target, 0.0, 2.0, 1.0);
-    const Solve w = nusselt::detail::solve_increasing_curved(
-        [&](double x, double* d, double* dd) {
-          *d = 3 * x * x + 0.01;
-          *dd = -1e3 * x; // wrong sign and size
-          return f(x);
-        },
-        target, 0.0, 2.0, 1.0);
-    const double tol = 16 * 2.220446049250313e-16 * n.x;
-    EXPECT_NEAR(h.x, n.x, tol) << "target " << target;
-    EXPECT_NEAR(w.x, n.x, tol) << "target " << target;
-    EXPECT_LE(w.iterations, 100);
-    newton_steps += n.iterations;
-    halley_steps += h.iterations;
+    double newton_root = 0;
+    for (int m = 0; m < 5; ++m) {
+      const double c2 = derivatives[m][0], c3 = derivatives[m][1];
+      const Solve s = nusselt::detail::solve_increasing_curved(
+          [&](double x, double* d, double* dd, double* ddd) {
+            *d = 3 * x * x + 0.01;
+            *dd = c2 * x, *ddd = c3;
+            return f(x);
+          },
+          target, 0.0, 2.0, 1.0);
+      if (m == 0) newton_root = s.x;
+      EXPECT_NEAR(s.x, newton_root, 16 * 2.220446049250313e-16 * newton_root)
+          << "target " << target << ", derivatives " << m;
+      EXPECT_LE(s.iterations, 100);
+      steps[m] += s.iterations;
+    }
   }
-  EXPECT_LT(halley_steps, newton_steps);
+  EXPECT_LT(steps[1], steps[0]);
+  EXPECT_LT(steps[2], steps[1]);
+  std::printf("steps: Newton %ld, third order %ld, fourth %ld; wrong f'' %ld, wrong f''' %ld\n",
+              steps[0], steps[1], steps[2], steps[3], steps[4]);
 }

@@ -145,17 +145,19 @@ NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y
   return s.area + 2 * ellipse_sweep_area(g, s);
 }
 
-// f' = w(y) = (c - xe) + x_ell, f'' = w'(y) = -y (1 / c + sin^2(beta) / x_ell) (Halley's
-// step; as in the lune, the curvature only shapes the step).
+// f' = w(y) = (c - xe) + x_ell, f'' = w'(y) = -y (1 / c + sin^2(beta) / x_ell) and
+// f''' = w''(y) = -(1 / c^3 + sin^2(beta) ax^2 / x_ell^3) (x_ell^2 + sin^2(beta) y^2 = ax^2):
+// taylor_step's fourth-order step; as in the lune, the derivatives only shape the step.
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
   const Solve r = solve_increasing_curved(
-      [&g](double y, double* d, double* dd) {
+      [&g](double y, double* d, double* dd, double* ddd) {
         const CircleAt ca = circle_at(g, y);
         const double half = ellipse_half_width(g, y);
         *d = ca.to_circle + half;
-        const double curv = -y * (1 / ca.c + g.abs_sin_beta * g.abs_sin_beta / half);
-        *dd = is_finite(curv) ? curv : 0;
+        const double ic = 1 / ca.c, ie = g.abs_sin_beta * g.abs_sin_beta / half;
+        const double curv = -y * (ic + ie), third = -(ic * ic * ic + ie * sqr(g.ax / half));
+        *dd = curv, *ddd = third;
         return lower_band_area(g, y);
       },
       area, 0.0, g.yl, g.yl * area / g.parallel_switch, 0.0, g.parallel_switch);
@@ -170,14 +172,16 @@ parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
 // Started from lune_height_guess.
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
-  // f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c) (Halley's step:
-  // only its shape, cancellation near the cusp costs at most a step)
+  // f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c), f''' = w'' =
+  // sin^2(beta) ax^2 / x_ell^3 - 1 / c^3 (taylor_step: only its shape, cancellation near the
+  // cusp costs at most a step)
   const Solve r = solve_increasing_curved(
-      [&g](double y, double* d, double* dd) {
+      [&g](double y, double* d, double* dd, double* ddd) {
         const double half = ellipse_half_width(g, y), c = circle_at(g, y).c;
         *d = ellipse_circle_gap(g, y, half, c);
-        const double curv = y * (g.abs_sin_beta * g.abs_sin_beta / half - 1 / c);
-        *dd = is_finite(curv) ? curv : 0;
+        const double ic = 1 / c, ie = g.abs_sin_beta * g.abs_sin_beta / half;
+        const double curv = y * (ie - ic), third = ie * sqr(g.ax / half) - ic * ic * ic;
+        *dd = curv, *ddd = third;
         return lune_sweep_area(g, y);
       },
       area, 0.0, g.yl, lune_height_guess(g, area, u_comp), 0.0, g.half_lune);

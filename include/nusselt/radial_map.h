@@ -94,13 +94,15 @@ NUSSELT_HOST_DEVICE inline double kepler_cubic_guess(double p, double q) {
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 radial_circle_sector(const CapGeometry& g, double s, double area, int* it) {
   const double guess = kepler_cubic_guess(6 * g.eps, 12 * area);
-  // f' = (1 - xe cos psi)/2, f'' = xe sin(psi)/2: Halley's step for free
+  // f' = (1 - xe cos psi)/2, f'' = xe sin(psi)/2, f''' = xe cos(psi)/2: taylor_step's
+  // fourth-order step for free
   const Solve r = solve_increasing_curved(
-      [&g](double psi, double* d, double* dd) {
+      [&g](double psi, double* d, double* dd, double* ddd) {
         const SinCos sc = sin_cos(psi);
         const double sp = sc.sin;
         *d = (g.eps * sc.cos + sc.one_minus_cos) / 2;
         *dd = g.xe * sp / 2;
+        *ddd = g.xe * sc.cos / 2;
         return circle_sector_area_psi(g, psi, sp);
       },
       area, 0.0, g.psi_l, guess, 0.0, g.radial_switch);
@@ -211,19 +213,26 @@ NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double
 // density (r_c^2 - r_e^2)/2 vanishes at the cusp phi_l.
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
-  // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e' (Halley): r_c' = xe sin (1 - xe cos /
-  // sqrt(1 - xe^2 sin^2)) and r_e' = r_e sin cos cos^2(beta) / (cos^2 + sin^2(beta) sin^2)
+  // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e', f''' = r_c'^2 + r_c r_c'' - r_e'^2 -
+  // r_e r_e'' (taylor_step), with k = xe cos / sqrt(1 - xe^2 sin^2) and q = cos^2 +
+  // sin^2(beta) sin^2: r_c' = xe sin (1 - k), r_c'' = xe cos (1 - k) + xe^2 sin^2 (1 - xe^2) /
+  // (1 - xe^2 sin^2)^(3/2), r_e' = r_e sin cos cos^2(beta) / q and r_e'' = r_e cos^2(beta)
+  // (3 cos^2(beta) (sin cos / q)^2 + (cos^2 - sin^2) / q)
   const LuneRange range = lune_range(g);
   const Solve r = solve_increasing_curved(
-      [&g](double x, double* d, double* dd) {
+      [&g](double x, double* d, double* dd, double* ddd) {
         const LuneRay l = lune_ray_at(g, x);
         *d = l.width2 / 2;
-        const double root = l.rc + g.xe * l.cos_t;
-        const double q = l.cos_t * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * l.sin_t * l.sin_t;
-        const double drc = g.xe * l.sin_t * (1 - g.xe * l.cos_t / root);
-        const double dre = l.re * l.sin_t * l.cos_t * (g.cos_beta * g.cos_beta) / q;
+        const double st = l.sin_t, ct = l.cos_t, cb2 = g.cos_beta * g.cos_beta;
+        const double ir = 1 / (l.rc + g.xe * ct), k = g.xe * ct * ir;
+        const double iq = 1 / (ct * ct + g.abs_sin_beta * g.abs_sin_beta * st * st);
+        const double sc = st * ct * iq;
+        const double drc = g.xe * st * (1 - k), dre = l.re * sc * cb2;
+        const double d2rc = g.xe * ct * (1 - k) + sqr(g.xe * st) * g.one_minus_xe2 * (ir * ir * ir);
+        const double d2re = l.re * cb2 * (3 * cb2 * sc * sc + (ct - st) * (ct + st) * iq);
         const double curv = l.rc * drc - l.re * dre;
-        *dd = is_finite(curv) ? curv : 0;
+        const double third = (drc - dre) * (drc + dre) + l.rc * d2rc - l.re * d2re;
+        *dd = curv, *ddd = third;
         return lune_sector_area(g, l);
       },
       area, range.lo, range.hi, radial_lune_guess(g, area, u_comp), 0.0, g.half_lune);

@@ -290,11 +290,25 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE StepEnd end_of_step(double x, double xn, cons
   return {false, xn};
 }
 
-// Solve f(x) = target for an increasing f on [lo, hi] with Newton's method inside a
-// bracket that shrinks at every step; a step leaving the bracket is replaced by false
-// position or bisection (fallback_point), so it cannot cycle. Stops when the step is below
-// 8 ulp of x: the result is at double precision, not at a tolerance. fn(x, &dfdx, &d2fdx2)
-// returns f(x); a non-zero second derivative turns the Newton step into Halley's.
+// The step from x to the root of the cubic Taylor model of f - target at x, r + f' d +
+// f'' d^2 / 2 + f''' d^3 / 6 = 0, by series reversion in the Newton step h = -r / f':
+// d = h (1 - a h + (2 a^2 - b) h^2), a = f'' / (2 f'), b = f''' / (6 f'): fourth-order
+// convergence (third with f''' = 0; Newton's with f'' = f''' = 0), one division. The
+// derivatives only shape the step (poor ones cost steps, never accuracy): a correction
+// factor outside (1/2, 3/2), or not finite, is not trusted, and the step is Newton's.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE double taylor_step(double r, double d1, double d2, double d3) {
+  const double inv = 1 / d1, h = -r * inv;
+  const double a = d2 * inv * 0.5, b = d3 * inv * (1.0 / 6);
+  const double corr = (1 - a * h) + (2 * a * a - b) * (h * h);
+  return corr > 0.5 && corr < 1.5 ? h * corr : h;
+}
+
+// Solve f(x) = target for an increasing f on [lo, hi] with Newton's method (or its
+// higher-order forms, taylor_step) inside a bracket that shrinks at every step; a step
+// leaving the bracket is replaced by false position or bisection (fallback_point), so it
+// cannot cycle. Stops when the step is below 8 ulp of x: the result is at double precision,
+// not at a tolerance. fn(x, &f', &f'', &f''') returns f(x), the higher derivatives left 0
+// where not known.
 // f_lo = f(lo) and f_hi = f(hi) when known: targets at or beyond them return the end
 // point at once (where f' vanishes, e.g. at a cusp, Newton would only crawl there).
 template <class Fn>
@@ -308,22 +322,15 @@ NUSSELT_HOST_DEVICE inline Solve solve_increasing_curved(const Fn& fn, double ta
   LastStep prev{0, false};
   const double residual_stop = kResidualStop * target; // target > f_lo >= 0
   for (int i = 1; i <= kMaxSolveIterations; ++i) {
-    double d = 0, dd = 0;
-    const double r = fn(x, &d, &dd) - target;
+    double d1 = 0, d2 = 0, d3 = 0;
+    const double r = fn(x, &d1, &d2, &d3) - target;
     if (r == 0) return {x, i};
     if (r < 0)
       b.lo = x, b.r_lo = r;
     else
       b.hi = x, b.r_hi = r;
-    double step = r / d;
-    if (dd != 0) {
-      // Halley: the Newton step divided by 1 - f f'' / (2 f'^2) (cubic convergence). The
-      // curvature only shapes the step (a poor f'' costs steps, never accuracy); a
-      // correction beyond a factor 2 either way is not trusted.
-      const double corr = 1 - step * dd / (2 * d);
-      if (corr > 0.5 && corr < 2) step /= corr;
-    }
-    const StepEnd e = end_of_step(x, x - step, b, ::fabs(r) <= residual_stop, &prev);
+    const double xn = x + taylor_step(r, d1, d2, d3);
+    const StepEnd e = end_of_step(x, xn, b, ::fabs(r) <= residual_stop, &prev);
     if (e.done) return {e.x, i};
     x = e.x;
   }
