@@ -151,12 +151,56 @@ TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
               qs.size(), worst_series, worst_angle);
 }
 
+// Near the cusp (t -> 1, and its mirror t -> 0) the parallel lune's height is exact, not
+// only a root of the sweep area to that area's rounding: against the 113-bit root of
+// L - A(y) = u_comp L for the exact angles, in ulps of 1. The sweep from the bottom,
+// L - A(y), keeps ~30 ulps of L there: before lune_sweep_to_cusp this test measured up to
+// 2.2e9 ulps (579 of its 594 heights beyond the bound).
+TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
+  double worst = 0;
+  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
+    for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
+      const double beta = alpha * ratio;
+      const CapGeometry g = make_cap_geometry(alpha, beta);
+      ASSERT_EQ(g.config, Configuration::lune);
+      const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta)), cb = cosq(beta);
+      const q d = q(alpha) - q(std::fabs(beta)), kappa = 2 * sinq(d / 2) * sinq(d / 2);
+      const q ax = sa * sb, ay = sa;
+      const q yl = sqrtq(sinq(d) * (sa * cb + ca * sb)) / cb;
+      // A(y) = kappa y - G(y) + ax ay G(y / ay): the lune's area below y
+      const auto area = [&](q y) {
+        return kappa * y - circle_gap_area_q(y) + ax * ay * circle_gap_area_q(y / ay);
+      };
+      const q L = area(yl);
+      for (double e = 1e-2; e > 1e-15; e /= 10) {
+        const double t = 1 - e;
+        const q target = 2 * q(1 - t) * L; // u_comp L (1 - t exact)
+        q lo = 0, hi = yl;                 // the distance below the cusp
+        for (int it = 0; it < 130; ++it) {
+          const q mid = (lo + hi) / 2;
+          (L - area(yl - mid) < target ? lo : hi) = mid;
+        }
+        const q y_ref = yl - (lo + hi) / 2;
+        const double err = double(fabsq(q(parallel_map(g, 0.5, t).y) - y_ref)) / 0x1p-52;
+        worst = std::max(worst, err);
+        // measured 27.7 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2), above 4 only for
+        // alpha >= 1.08 and t - 1 >= -1e-2 or the thinnest lunes (-0.999): there both sweeps
+        // lose digits (L - A(y) ~30 ulps of L, lune_sweep_to_cusp the ratio S_c / (S_e - S_c))
+        EXPECT_LE(err, 40.0) << "alpha " << alpha << " beta/alpha " << ratio << " t = 1 - " << e;
+      }
+    }
+  std::printf("parallel lune near the cusp: worst %.2f ulps of 1\n", worst);
+}
+
 } // namespace
 #else
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 #endif

@@ -266,6 +266,39 @@ NUSSELT_HOST_DEVICE inline double lune_sweep_area(const CapGeometry& g, double y
   return lune_sweep(g, y).area;
 }
 
+// The lune's area above the height yl - sigma, up to the cusp, with relative precision as
+// sigma -> 0 (where lune_sweep's L - A(y) keeps only rounding), and the width there. The
+// width is (l - x_e) - (l - x_c) with l the common tangent at the cusp, so the area is
+// S_e - S_c, each the area between the tangent and an arc over the heights [yl - sigma, yl]:
+// for the unit circle, the triangle under the tangent (base: the gap to the tangent,
+// sigma sin(D) / (x_l (c + x_l))) less the arc's segment (D - sin D) / 2, D the arc's
+// angle with sin D = yl (c - x_l) + x_l sigma (no difference of nearly equal terms); for
+// the ellipse the same in its unit-circle coordinates (y / ay, (x - xe) / ax), times ax ay
+// (the gap times ax). S_e / S_c -> 1 + yl^2 cos^2(beta) / sin^2(beta) at the cusp: thin
+// lunes (beta -> -alpha) lose the digits of that ratio, far fewer than L - A.
+struct TangentArc {
+  double area, gap;
+};
+
+NUSSELT_HOST_DEVICE inline TangentArc tangent_arc(double sigma, double yl, double xl) {
+  const double y = yl - sigma, c = ::sqrt(xl * xl + sigma * (yl + y));
+  const double dc = sigma * (yl + y) / (c + xl); // c - xl
+  const double sin_d = yl * dc + xl * sigma, cos_d = c * xl + y * yl;
+  const double gap = sigma * sin_d / (xl * (c + xl));
+  const double d = detail::arctan2(sin_d, cos_d);
+  return {(sigma * gap - detail::x_minus_sin(d, sin_d)) / 2, gap};
+}
+
+struct CuspSweep {
+  double area, width;
+};
+
+NUSSELT_HOST_DEVICE inline CuspSweep lune_sweep_to_cusp(const CapGeometry& g, double sigma) {
+  const TangentArc e = tangent_arc(sigma / g.ay, g.yl / g.ay, g.dxl / g.ax);
+  const TangentArc c = tangent_arc(sigma, g.yl, g.xl);
+  return {g.ax * g.ay * e.area - c.area, g.ax * e.gap - c.gap};
+}
+
 // ApE(y) at the height of a lune_sweep: (asin v + v sqrt(1 - v^2)) / 2 = v - G(v), with no
 // arctan of its own (G <= 0.22 v: the difference keeps 78 % of v).
 NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, const LuneSweep& s) {
@@ -273,23 +306,26 @@ NUSSELT_HOST_DEVICE inline double ellipse_sweep_area(const CapGeometry& g, const
 }
 
 // First guess of the height that splits off the lune area `area` (u_comp = 1 - area / L),
-// as a distance z below the cusp yl: the triangle of base yl, z = yl sqrt(u_comp), or, near
-// the cusp, the cusp's own law. There ellipse and circle share their tangent, so the width
-// is C z^2 with C = w''(yl) / 2 = (ax ay / (ay^2 - yl^2)^(3/2) - 1 / xl^3) / 2
-// = yl^2 cos^2(alpha) / (2 (ay^2 - yl^2) xl^3), and the area above y is u_comp L = C z^3 / 3:
-// z = (3 u_comp L / C)^(1/3), taken where it lies further below the cusp than the
-// triangle's (tested without the cube root; the triangle's sqrt(u_comp) law put the guess
-// too close to the cusp, where f' -> 0 and Newton crawls: up to 27 steps). Then area /
-// kappa where that is larger (the width is at most kappa, its value at y = 0, so
-// A(y) <= kappa y: a lower bound of the root). The parallel lune starts there; the radial
-// lune starts from the ray through its chord.
-NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
-                                                    double u_comp) {
-  double z = g.yl * ::sqrt(u_comp);
+// as a distance z below the cusp yl (lune_cusp_distance_guess): the triangle of base yl,
+// z = yl sqrt(u_comp), or, near the cusp, the cusp's own law. There ellipse and circle share
+// their tangent, so the width is C z^2 with C = w''(yl) / 2 = (ax ay / (ay^2 - yl^2)^(3/2) -
+// 1 / xl^3) / 2 = yl^2 cos^2(alpha) / (2 (ay^2 - yl^2) xl^3), and the area above y is
+// u_comp L = C z^3 / 3: z = (3 u_comp L / C)^(1/3), taken where it lies further below the
+// cusp than the triangle's (tested without the cube root; the triangle's sqrt(u_comp) law
+// put the guess too close to the cusp, where f' -> 0 and Newton crawls: up to 27 steps).
+// Then area / kappa where that is larger (the width is at most kappa, its value at y = 0,
+// so A(y) <= kappa y: a lower bound of the root). The parallel lune starts there; the
+// radial lune starts from the ray through its chord.
+NUSSELT_HOST_DEVICE inline double lune_cusp_distance_guess(const CapGeometry& g, double u_comp) {
+  const double z = g.yl * ::sqrt(u_comp);
   const double cusp = 6 * u_comp * g.half_lune * g.ay2_minus_yl2 * (g.xl * g.xl * g.xl);
   const double scale = g.yl * g.yl * g.cos2_alpha; // z^3 = cusp / scale on the cusp's law
-  if (z * z * z * scale < cusp) z = cube_root(cusp / scale);
-  return max_of(g.yl - z, area / g.kappa);
+  return z * z * z * scale < cusp ? cube_root(cusp / scale) : z;
+}
+
+NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
+                                                    double u_comp) {
+  return max_of(g.yl - lune_cusp_distance_guess(g, u_comp), area / g.kappa);
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:

@@ -169,25 +169,75 @@ parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
 }
 
 // Lune: chord from the ellipse's right arc to the circle, width w(y) -> 0 at the cusp yl.
-// Started from lune_height_guess.
-NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
-parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
-  // f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c), f''' = w'' =
-  // sin^2(beta) ax^2 / x_ell^3 - 1 / c^3 (taylor_step: only its shape, cancellation near the
-  // cusp costs at most a step)
+// f' = w(y) = c - xe - x_ell, f'' = w' = y (sin^2(beta) / x_ell - 1 / c), f''' = w'' =
+// sin^2(beta) ax^2 / x_ell^3 - 1 / c^3 (taylor_step: only their shape, cancellation near the
+// cusp costs at most a step), from the half-width x_ell and the circle's c at y.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void lune_width_derivatives(const CapGeometry& g, double y,
+                                                               double half, double c, double* dd,
+                                                               double* ddd) {
+  const double ic = 1 / c, ie = g.abs_sin_beta * g.abs_sin_beta / half;
+  *dd = y * (ie - ic), *ddd = ie * sqr(g.ax / half) - ic * ic * ic;
+}
+
+// Near the cusp (parallel_lune) the height as the distance sigma below it, for the area
+// still to sweep: u_comp L = lune_sweep_to_cusp(sigma), from the guess z (in sigma, f''
+// changes sign). Out of line: the rare path keeps the common one's code as it was.
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline double
+parallel_lune_height_below_cusp(const CapGeometry& g, double area, double u_comp, double z,
+                                int* it) {
+  const Solve r = solve_increasing_curved(
+      [&g](double sigma, double* d, double* dd, double* ddd) {
+        const CuspSweep cs = lune_sweep_to_cusp(g, sigma);
+        const double y = g.yl - sigma;
+        *d = cs.width;
+        lune_width_derivatives(g, y, ellipse_half_width(g, y), circle_at(g, y).c, dd, ddd);
+        *dd = -*dd;
+        return cs.area;
+      },
+      u_comp * g.half_lune, 0.0, g.yl, min_of(z, g.yl - area / g.kappa), 0.0, g.half_lune);
+  *it = r.iterations;
+  return g.yl - r.x;
+}
+
+// The lune's height for `area`, started from lune_height_guess (its distance below the cusp
+// z = lune_cusp_distance_guess). Within the top eighth of the area (u_comp < 1/8) the sweep
+// from the bottom, L - A(y), keeps ~30 ulps of L, 30 / u_comp ulps of the area still to
+// sweep (its root was 1e-6 off at u_comp = 1e-15, docs/numerics.md): there the height is
+// solved below the cusp (parallel_lune_height_below_cusp), whose lune_sweep_to_cusp loses
+// the ratio 1 + R, R = sin^2(beta) / (yl^2 cos^2(beta)) = (ay^2 - yl^2) / (yl^2 cos^2(alpha)),
+// where that is the smaller loss, u_comp R < 4 (not on the thinnest lunes, whose cusp is
+// nearly vertical: beta -> -alpha, yl -> 0), and where z lies below x_l / 8: with the cusp
+// near the top of the circle (alpha -> pi/2, x_l -> 0) the tangent turns horizontal and
+// S_c / (S_e - S_c) grows like sqrt(z / x_l) (15 at z = 0.007 x_l, 150 at 0.7 x_l, alpha
+// = 1.5707).
+NUSSELT_HOST_DEVICE inline double parallel_lune_height(const CapGeometry& g, double area,
+                                                       double u_comp, int* it) {
+  const double z = lune_cusp_distance_guess(g, u_comp);
+  if (!(z > 0x1p-60 * g.yl)) {
+    // the cusp's law puts the height within a small fraction of an ulp of yl (the area
+    // to sweep may be subnormal, its digits lost)
+    *it = 0;
+    return g.yl;
+  }
+  if (u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
+      8 * z <= g.xl && g.dxl > 0)
+    return parallel_lune_height_below_cusp(g, area, u_comp, z, it);
   const Solve r = solve_increasing_curved(
       [&g](double y, double* d, double* dd, double* ddd) {
         const double half = ellipse_half_width(g, y), c = circle_at(g, y).c;
         *d = ellipse_circle_gap(g, y, half, c);
-        const double ic = 1 / c, ie = g.abs_sin_beta * g.abs_sin_beta / half;
-        const double curv = y * (ie - ic), third = ie * sqr(g.ax / half) - ic * ic * ic;
-        *dd = curv, *ddd = third;
+        lune_width_derivatives(g, y, half, c, dd, ddd);
         return lune_sweep_area(g, y);
       },
-      area, 0.0, g.yl, lune_height_guess(g, area, u_comp), 0.0, g.half_lune);
+      area, 0.0, g.yl, max_of(g.yl - z, area / g.kappa), 0.0, g.half_lune);
   *it = r.iterations;
-  const double y = r.x, half = ellipse_half_width(g, y);
-  const double c = circle_at(g, y).c;
+  return r.x;
+}
+
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
+parallel_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
+  const double y = parallel_lune_height(g, area, u_comp, it);
+  const double half = ellipse_half_width(g, y), c = circle_at(g, y).c;
   const double width = ellipse_circle_gap(g, y, half, c);
   return {half + s * width, y, (1 - s) * width * (c + g.xe + half + s * width)};
 }
