@@ -3,7 +3,9 @@
 // and the bound on the work of the one-dimensional inversions.
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
+#include <vector>
 
 #include "common/rng.h"
 #include "selftest_checks.h"
@@ -294,35 +296,51 @@ TEST(Maps, InversionIterationsAreBounded) {
   EXPECT_LE(worst_rad, 12);
 }
 
+// The most Newton steps of both maps' lune inversions (and the parallel map's mean) over a
+// grid of lunes (alpha, beta = ratio alpha), heights t and chord positions s = 0, 1/2.
+struct LuneSteps {
+  int worst_par = 0, worst_rad = 0;
+  double mean_par = 0;
+};
+
+LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
+                               std::initializer_list<double> ratios,
+                               const std::vector<double>& ts) {
+  LuneSteps r;
+  int samples = 0;
+  for (double alpha : alphas)
+    for (double ratio : ratios) {
+      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
+      EXPECT_EQ(g.config, Configuration::lune) << alpha << " " << ratio;
+      for (double t : ts)
+        for (double s : {0.0, 0.5}) {
+          int it = 0;
+          parallel_map(g, s, t, &it);
+          r.worst_par = std::max(r.worst_par, it);
+          r.mean_par += it;
+          radial_map(g, s, t, &it);
+          r.worst_rad = std::max(r.worst_rad, it);
+          ++samples;
+        }
+    }
+  r.mean_par /= samples;
+  return r;
+}
+
 // Near a lune's cusp (t -> 1 and its mirror t -> 0) the sweep area flattens (f' -> 0) and
 // its rounding exceeds what f' can resolve: the guess follows the cusp's law (z^3, not the
 // triangle's z^2: lune_height_guess) and the solve stops where f's noise drives the steps
 // out of the bracket (solve_increasing_curved). Before both, these sweeps took up to 53
 // evaluations (t within an ulp of 1 in double) and 27 (t = 1 - 2^-24).
 TEST(Maps, LuneInversionsNearTheCuspAreShort) {
-  int worst_par = 0, worst_rad = 0, samples = 0;
-  double mean_par = 0;
   std::vector<double> ts;
   for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {1 - e, e});
-  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
-    for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
-      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
-      ASSERT_EQ(g.config, Configuration::lune);
-      for (double t : ts)
-        for (double s : {0.0, 0.5}) {
-          int it = 0;
-          parallel_map(g, s, t, &it);
-          worst_par = std::max(worst_par, it);
-          mean_par += it;
-          radial_map(g, s, t, &it);
-          worst_rad = std::max(worst_rad, it);
-          ++samples;
-        }
-    }
-  std::printf("steps near the cusp: parallel max %d (mean %.2f), radial max %d\n", worst_par,
-              mean_par / samples, worst_rad);
-  EXPECT_LE(worst_par, 12);
-  EXPECT_LE(worst_rad, 12);
+  const LuneSteps r = lune_inversion_steps({0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
+                                           {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}, ts);
+  std::printf("steps near the cusp: parallel max %d (mean %.2f), radial max %d\n", r.worst_par,
+              r.mean_par, r.worst_rad);
+  EXPECT_LE(r.worst_par, 12);
+  EXPECT_LE(r.worst_rad, 12);
 }
 
 // Near t = 1/2 the target area is tiny and the root lies next to the lune's horizontal ray,
@@ -331,26 +349,15 @@ TEST(Maps, LuneInversionsNearTheCuspAreShort) {
 // Newton step overshoots it. False position (the bracket's ends have known residuals) ends
 // the solve there; bisection took 20 evaluations to close the bracket (t = 1/2 + 2^-53).
 TEST(Maps, LuneInversionsNextToTheHorizontalRayAreShort) {
-  int worst_par = 0, worst_rad = 0;
   std::vector<double> ts;
   for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {0.5 + e, 0.5 - e / 2});
-  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 0.94, 1.08, 1.23, 1.35, 1.5})
-    for (double ratio : {-0.999, -0.95, -0.877, -0.8, -0.5, -0.2, -0.01}) {
-      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
-      ASSERT_EQ(g.config, Configuration::lune);
-      for (double t : ts)
-        for (double s : {0.0, 0.5}) {
-          int it = 0;
-          parallel_map(g, s, t, &it);
-          worst_par = std::max(worst_par, it);
-          radial_map(g, s, t, &it);
-          worst_rad = std::max(worst_rad, it);
-        }
-    }
-  std::printf("steps next to the horizontal ray: parallel max %d, radial max %d\n", worst_par,
-              worst_rad);
-  EXPECT_LE(worst_par, 12);
-  EXPECT_LE(worst_rad, 12);
+  const LuneSteps r =
+      lune_inversion_steps({0.00465, 0.05, 0.3, 0.62, 0.86, 0.94, 1.08, 1.23, 1.35, 1.5},
+                           {-0.999, -0.95, -0.877, -0.8, -0.5, -0.2, -0.01}, ts);
+  std::printf("steps next to the horizontal ray: parallel max %d, radial max %d\n", r.worst_par,
+              r.worst_rad);
+  EXPECT_LE(r.worst_par, 12);
+  EXPECT_LE(r.worst_rad, 12);
 }
 
 TEST(Maps, InsideTheSphereIsCosineWeightedHemisphere) {

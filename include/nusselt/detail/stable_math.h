@@ -223,10 +223,11 @@ constexpr double kResidualStop = 64 * 2.220446049250313e-16;
 
 // Converged without one more evaluation: steps at least quadratically convergent (each
 // at most 2^-10 of the one before) predict the error left after the step h_n as
-// C h_n^2 with C = h_n / h_(n-1)^2 (Newton's model; Halley converges faster still). When
-// that is below 1/16 ulp of x there is nothing left to compute: the evaluation that would
-// only confirm a sub-ulp step is skipped. prev is the previous Newton/Halley step (0: none,
-// or a bisection).
+// C h_n^2 with C = h_n / h_(n-1)^2 (Newton's model; taylor_step's higher orders converge
+// faster still, but a wrong f'' makes them quadratic again: Newton's model is the safe one).
+// When that is below 1/16 ulp of x there is nothing left to compute: the evaluation that
+// would only confirm a sub-ulp step is skipped. prev is the previous step (0: none, or a
+// fallback).
 NUSSELT_HOST_DEVICE inline bool converged_by_prediction(double step, double prev, double x) {
   const double r = step / prev;
   return prev > 0 && r <= 0x1p-10 && step * r * r <= 0x1p-56 * ::fabs(x);
@@ -265,8 +266,8 @@ struct StepEnd {
   double x;
 };
 
-// The last Newton/Halley step's length (0: none yet, or a fallback) and whether the last
-// point was a fallback_point.
+// The last step's length (0: none yet, or a fallback) and whether the last point was a
+// fallback_point.
 struct LastStep {
   double length;
   bool fell_back;
