@@ -151,12 +151,70 @@ TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
               qs.size(), worst_series, worst_angle);
 }
 
+// Gauss-Legendre quadrature in 113 bits (16 nodes, by Newton on P_16) of f over
+// [end - delta, end] in 4 panels: the references of the two cusp tests below.
+struct GaussLegendre {
+  static constexpr int n = 16, panels = 4;
+  q node[n], weight[n];
+  GaussLegendre() {
+    for (int i = 0; i < n; ++i) {
+      q x = cosq(acosq(q(-1)) * (i + q(0.75)) / (n + q(0.5))), dp = 0;
+      for (int it = 0; it < 100; ++it) {
+        q p0 = 1, p1 = x;
+        for (int k = 2; k <= n; ++k) {
+          const q p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+          p0 = p1, p1 = p2;
+        }
+        dp = n * (x * p1 - p0) / (x * x - 1);
+        const q dx = p1 / dp;
+        x -= dx;
+        if (fabsq(dx) < q(1e-32)) break;
+      }
+      node[i] = x, weight[i] = 2 / ((1 - x * x) * dp * dp);
+    }
+  }
+  template <class F>
+  q integral_to(const F& f, q end, q delta) const {
+    q a = 0;
+    const q w = delta / panels;
+    for (int k = 0; k < panels; ++k)
+      for (int i = 0; i < n; ++i) a += weight[i] * f(end - w * (k + (1 + node[i]) / 2));
+    return a * w / 2;
+  }
+};
+
+// The distance below `end` where the integral of f up to end is target (bisection).
+template <class F>
+q distance_to(const GaussLegendre& gl, const F& f, q end, q range, q target) {
+  q lo = 0, hi = range;
+  for (int it = 0; it < 64; ++it) {
+    const q mid = (lo + hi) / 2;
+    (gl.integral_to(f, end, mid) < target ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+// The t of the cusp tests: 1 - e down to 1e-15, then its mirror t = e down to 1e-40, where
+// the cusp's law is the root (kCuspLawExact); u_comp = 2 e, exactly in both.
+std::vector<double> cusp_ts(double step) {
+  std::vector<double> ts;
+  for (double e = 1e-2; e > 1e-40; e /= step) ts.push_back(e < 1e-15 ? e : 1 - e);
+  return ts;
+}
+double u_comp_of(double t) {
+  return t < 0.5 ? 2 * t : 2 * (1 - t);
+}
+
 // Near the cusp (t -> 1, and its mirror t -> 0) the parallel lune's height is exact, not
 // only a root of the sweep area to that area's rounding: against the 113-bit root of
-// L - A(y) = u_comp L for the exact angles, in ulps of 1. The sweep from the bottom,
-// L - A(y), keeps ~30 ulps of L there: before lune_sweep_to_cusp this test measured up to
-// 2.2e9 ulps (579 of its 594 heights beyond the bound).
+// u_comp L = the area still to sweep, L - A(y) for the exact angles, and below 1 - t =
+// 1e-15 (t = e) a quadrature of the lune's width w(y) = sqrt(1 - y^2) - xe - ax sqrt(1 -
+// y^2 / ay^2) over [y, yl] (w keeps ~60 of 113 bits at those distances; L the set-up's),
+// in ulps of 1. The sweep
+// from the bottom, L - A(y), keeps ~30 ulps of L there: before lune_sweep_to_cusp this test
+// measured up to 2.2e9 ulps (579 of its 594 heights to 1e-14 beyond the bound).
 TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
+  const GaussLegendre gl;
   double worst = 0;
   for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
     for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
@@ -164,32 +222,76 @@ TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
       const CapGeometry g = make_cap_geometry(alpha, beta);
       ASSERT_EQ(g.config, Configuration::lune);
       const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta)), cb = cosq(beta);
-      const q d = q(alpha) - q(std::fabs(beta)), kappa = 2 * sinq(d / 2) * sinq(d / 2);
-      const q ax = sa * sb, ay = sa;
+      const q d = q(alpha) - q(std::fabs(beta)), ax = sa * sb, ay = sa, xe = ca * cb;
+      const q kappa = 2 * sinq(d / 2) * sinq(d / 2);
       const q yl = sqrtq(sinq(d) * (sa * cb + ca * sb)) / cb;
-      // A(y) = kappa y - G(y) + ax ay G(y / ay): the lune's area below y
+      // A(y) = kappa y - G(y) + ax ay G(y / ay), the area below y, for t = 1 - e
       const auto area = [&](q y) {
         return kappa * y - circle_gap_area_q(y) + ax * ay * circle_gap_area_q(y / ay);
       };
       const q L = area(yl);
-      for (double e = 1e-2; e > 1e-15; e /= 10) {
-        const double t = 1 - e;
-        const q target = 2 * q(1 - t) * L; // u_comp L (1 - t exact)
-        q lo = 0, hi = yl;                 // the distance below the cusp
-        for (int it = 0; it < 130; ++it) {
-          const q mid = (lo + hi) / 2;
-          (L - area(yl - mid) < target ? lo : hi) = mid;
+      const auto width = [&](q y) {
+        return sqrtq(1 - y * y) - xe - ax * sqrtq(1 - (y / ay) * (y / ay));
+      };
+      for (double t : cusp_ts(10)) {
+        q sigma = 0;
+        if (t > 0.5) { // L - A keeps ~80 of 113 bits down to 1 - t = 1e-14
+          q lo = 0, hi = yl;
+          for (int it = 0; it < 100; ++it) {
+            const q mid = (lo + hi) / 2;
+            (L - area(yl - mid) < u_comp_of(t) * L ? lo : hi) = mid;
+          }
+          sigma = (lo + hi) / 2;
+        } else { // far below: the width's quadrature over a distance tiny against ay - yl
+          sigma = distance_to(gl, width, yl, yl * 1e-3, u_comp_of(t) * q(g.half_lune));
         }
-        const q y_ref = yl - (lo + hi) / 2;
-        const double err = double(fabsq(q(parallel_map(g, 0.5, t).y) - y_ref)) / 0x1p-52;
+        const q y_ref = yl - sigma;
+        const double err = double(fabsq(fabsq(q(parallel_map(g, 0.5, t).y)) - y_ref)) / 0x1p-52;
         worst = std::max(worst, err);
         // measured 27.7 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2), above 4 only for
         // alpha >= 1.08 and t - 1 >= -1e-2 or the thinnest lunes (-0.999): there both sweeps
         // lose digits (L - A(y) ~30 ulps of L, lune_sweep_to_cusp the ratio S_c / (S_e - S_c))
-        EXPECT_LE(err, 40.0) << "alpha " << alpha << " beta/alpha " << ratio << " t = 1 - " << e;
+        EXPECT_LE(err, 40.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
       }
     }
   std::printf("parallel lune near the cusp: worst %.2f ulps of 1\n", worst);
+}
+
+// The same near the radial lune's cusp ray: the ray's angle about the ellipse centre against
+// the 113-bit root of u_comp L = the sector area still to sweep, a quadrature of the angular
+// density (r_c^2 - r_e^2)/2 over [theta, phi_l], in ulps of 1. The sweep from the
+// horizontal ray, L - A(theta), kept ~30 ulps of L: before lune_sector_to_cusp the angles
+// down to 1 - t = 1e-14 were up to 2.3e9 ulps off (319 of 378 beyond 4).
+TEST(LuneArea, RadialLuneRayIsExactNearTheCusp) {
+  const GaussLegendre gl;
+  double worst = 0;
+  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
+    for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
+      const double beta = alpha * ratio;
+      const CapGeometry g = make_cap_geometry(alpha, beta);
+      ASSERT_EQ(g.config, Configuration::lune);
+      const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta)), cb = cosq(beta);
+      const q ax = sa * sb, ay = sa, xe = ca * cb, d = q(alpha) - q(std::fabs(beta));
+      const q yl = sqrtq(sinq(d) * (sa * cb + ca * sb)) / cb, dxl = ca * sb * sb / cb;
+      const q phi_l = atan2q(yl, dxl);
+      const auto density = [&](q th) {
+        const q c = cosq(th), s = sinq(th);
+        const q rc = sqrtq(1 - xe * xe * s * s) - xe * c;
+        return (rc * rc - ax * ax * ay * ay / (ay * ay * c * c + ax * ax * s * s)) / 2;
+      };
+      for (double t : cusp_ts(1000)) {
+        const q delta = distance_to(gl, density, phi_l, phi_l, u_comp_of(t) * q(g.half_lune));
+        const PlanePoint p = radial_map(g, 0.5, t);
+        const q theta = atan2q(fabsq(q(p.y)), q(p.dx));
+        const double err = double(fabsq(theta - (phi_l - delta))) / 0x1p-52;
+        worst = std::max(worst, err);
+        // measured 42.6 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2; as the parallel map's
+        // worst, where neither sweep keeps more); off this grid, 106 on the thinnest lunes
+        // (-0.999) at t = 1e-37 (the cusp's law turned into an angle there)
+        EXPECT_LE(err, 64.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
+      }
+    }
+  std::printf("radial lune near the cusp: worst %.2f ulps of 1\n", worst);
 }
 
 } // namespace
@@ -201,6 +303,9 @@ TEST(LuneArea, CircularSegmentIsExactOnBothSidesOfTheSeriesSwitch) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
+  GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
+}
+TEST(LuneArea, RadialLuneRayIsExactNearTheCusp) {
   GTEST_SKIP() << "needs GCC's libquadmath for the 113-bit reference";
 }
 #endif

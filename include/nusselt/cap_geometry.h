@@ -323,6 +323,17 @@ NUSSELT_HOST_DEVICE inline double lune_cusp_distance_guess(const CapGeometry& g,
   return z * z * z * scale < cusp ? cube_root(cusp / scale) : z;
 }
 
+// Whether the cusp's law is the root to rounding: its relative error is O(z / R), R the
+// distance from the cusp to the nearest singularity of the width, the ellipse's top
+// ay - yl (<= 1 - yl, the circle's), so the height (or the radial lune's angle) it gives
+// is off by O(z^2 / R), below 2^-54 where z <= 2^-27 R; and the sweeps' own roundings
+// there (the area to sweep may be subnormal, the radial lune's width keeps ~ulp / Delta^2
+// of itself) would only stall the solve. (Against yl instead of R, the lunes with their
+// cusp near the ellipse's top, beta -> 0, were 360 ulps off at t = 1e-21.)
+NUSSELT_HOST_DEVICE inline bool cusp_law_is_exact(const CapGeometry& g, double z) {
+  return !(z * (g.ay + g.yl) > 0x1p-27 * g.ay2_minus_yl2);
+}
+
 NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
                                                     double u_comp) {
   return max_of(g.yl - lune_cusp_distance_guess(g, u_comp), area / g.kappa);

@@ -213,11 +213,9 @@ parallel_lune_height_below_cusp(const CapGeometry& g, double area, double u_comp
 NUSSELT_HOST_DEVICE inline double parallel_lune_height(const CapGeometry& g, double area,
                                                        double u_comp, int* it) {
   const double z = lune_cusp_distance_guess(g, u_comp);
-  if (!(z > 0x1p-60 * g.yl)) {
-    // the cusp's law puts the height within a small fraction of an ulp of yl (the area
-    // to sweep may be subnormal, its digits lost)
+  if (cusp_law_is_exact(g, z)) { // the cusp's law to rounding
     *it = 0;
-    return g.yl;
+    return g.yl - z;
   }
   if (u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
       8 * z <= g.xl && g.dxl > 0)

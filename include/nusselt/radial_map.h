@@ -211,33 +211,111 @@ NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double
 
 // Lune: between the ellipse (r_e) and the circle (r_c), angles 0..phi_l; the angular
 // density (r_c^2 - r_e^2)/2 vanishes at the cusp phi_l.
+// f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e', f''' = r_c'^2 + r_c r_c'' - r_e'^2 -
+// r_e r_e'' (taylor_step), with k = xe cos / sqrt(1 - xe^2 sin^2) and q = cos^2 +
+// sin^2(beta) sin^2: r_c' = xe sin (1 - k), r_c'' = xe cos (1 - k) + xe^2 sin^2 (1 - xe^2) /
+// (1 - xe^2 sin^2)^(3/2), r_e' = r_e sin cos cos^2(beta) / q and r_e'' = r_e cos^2(beta)
+// (3 cos^2(beta) (sin cos / q)^2 + (cos^2 - sin^2) / q); f' from the ray.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE void lune_ray_derivatives(const CapGeometry& g, const LuneRay& l,
+                                                             double* dd, double* ddd) {
+  const double st = l.sin_t, ct = l.cos_t, cb2 = g.cos_beta * g.cos_beta;
+  const double ir = 1 / (l.rc + g.xe * ct), k = g.xe * ct * ir;
+  const double iq = 1 / (ct * ct + g.abs_sin_beta * g.abs_sin_beta * st * st);
+  const double sc = st * ct * iq;
+  const double drc = g.xe * st * (1 - k), dre = l.re * sc * cb2;
+  const double d2rc = g.xe * ct * (1 - k) + sqr(g.xe * st) * g.one_minus_xe2 * (ir * ir * ir);
+  const double d2re = l.re * cb2 * (3 * cb2 * sc * sc + (ct - st) * (ct + st) * iq);
+  *dd = l.rc * drc - l.re * dre;
+  *ddd = (drc - dre) * (drc + dre) + l.rc * d2rc - l.re * d2re;
+}
+
+// The lune's sector area between the ray Delta before the cusp ray and the cusp ray, with
+// relative precision as Delta -> 0 (where lune_sector_area's L - A keeps only rounding),
+// and that ray. Seen from the ellipse centre E, the region is the triangle E Q_c P less
+// E Q_e P (Q_c, Q_e the ray's circle and ellipse points, P the cusp at distance r_l:
+// r_l sin(Delta) (r_c - r_e) / 2) plus the circle's segment on the chord Q_c P less the
+// ellipse's on Q_e P (in its unit-circle coordinates, times ax ay). The chords come from
+// Delta. The circle's: Q_c - P = (r_c - r_l) u + r_l (u - u_l), u - u_l = 2 sin(Delta/2)
+// (sin m, -cos m) with m = phi_l - Delta/2, and r_c - r_l in one term (no difference of
+// nearly equal radii): r_c = (1 - xe^2) / (root + xe cos) and sin^2 - sin_l^2 =
+// -sin(Delta) sin(2m) give r_c - r_l = -2 r_c r_l sin m (xe^2 sin(Delta) cos m / (root +
+// root_l) + xe sin(Delta/2)) / (1 - xe^2). The ellipse's, in its unit circle, from the angle
+// between the points (their directions there are (cos, |sin beta| sin)): a thin ellipse
+// (ax -> 0) would leave (Q_e - P).x / ax all rounding. The ray's direction is the cusp's
+// turned by -Delta.
+struct CuspSector {
+  double area;
+  LuneRay ray;
+};
+
+NUSSELT_HOST_DEVICE inline CuspSector lune_sector_to_cusp(const CapGeometry& g, double delta) {
+  const double rl = ::sqrt(g.dxl * g.dxl + g.yl * g.yl), cl = g.dxl / rl, sl = g.yl / rl;
+  const SinCos d = sin_cos(delta), h = sin_cos(delta / 2);
+  const double sm = sl * h.cos - cl * h.sin, cm = cl * h.cos + sl * h.sin;
+  const LuneRay l = lune_ray_sc(g, sl * d.cos - cl * d.sin, cl * d.cos + sl * d.sin);
+  const double root = l.rc + g.xe * l.cos_t, root_l = rl + g.xe * cl;
+  const double drc = -2 * l.rc * rl * sm *
+                     (g.xe * g.xe * d.sin * cm / (root + root_l) + g.xe * h.sin) / g.one_minus_xe2;
+  const double vx = 2 * h.sin * sm * rl, vy = -2 * h.sin * cm * rl;
+  const double cx = drc * l.cos_t + vx, cy = drc * l.sin_t + vy;
+  const double tri = rl * d.sin * (l.width2 / (l.rc + l.re)) / 2;
+  const double seg_c = circular_segment_area(::sqrt(cx * cx + cy * cy) / 2);
+  // the ellipse's chord in its unit circle: the angle between the points, tan = |sin b|
+  // sin(Delta) / (cos cos_l + sin^2(b) sin sin_l), half its sine N / sqrt(2 H (H + M))
+  const double n = g.abs_sin_beta * d.sin;
+  const double m = cl * l.cos_t + g.abs_sin_beta * g.abs_sin_beta * sl * l.sin_t;
+  const double hy = ::sqrt(n * n + m * m);
+  const double seg_e = g.ax * g.ay * circular_segment_area(n / ::sqrt(2 * hy * (hy + m)));
+  return {tri + seg_c - seg_e, l};
+}
+
+// Near the cusp (radial_lune) the ray as its angle Delta before the cusp ray, for the area
+// still to sweep: u_comp L = lune_sector_to_cusp(Delta) (in Delta, f'' changes sign). Out
+// of line, as the parallel map's.
+NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline LuneRay
+radial_lune_ray_before_cusp(const CapGeometry& g, double u_comp, double guess, int* it) {
+  const double phi_l = g.lune_rays_from_top ? kHalfPi - g.phi_l_top : g.phi_l;
+  const Solve r = solve_increasing_curved(
+      [&g](double delta, double* d, double* dd, double* ddd) {
+        const CuspSector cs = lune_sector_to_cusp(g, delta);
+        *d = cs.ray.width2 / 2;
+        lune_ray_derivatives(g, cs.ray, dd, ddd);
+        *dd = -*dd;
+        return cs.area;
+      },
+      u_comp * g.half_lune, 0.0, phi_l, guess, 0.0, g.half_lune);
+  *it = r.iterations;
+  return lune_sector_to_cusp(g, r.x).ray;
+}
+
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
-  // f' = (r_c^2 - r_e^2)/2, f'' = r_c r_c' - r_e r_e', f''' = r_c'^2 + r_c r_c'' - r_e'^2 -
-  // r_e r_e'' (taylor_step), with k = xe cos / sqrt(1 - xe^2 sin^2) and q = cos^2 +
-  // sin^2(beta) sin^2: r_c' = xe sin (1 - k), r_c'' = xe cos (1 - k) + xe^2 sin^2 (1 - xe^2) /
-  // (1 - xe^2 sin^2)^(3/2), r_e' = r_e sin cos cos^2(beta) / q and r_e'' = r_e cos^2(beta)
-  // (3 cos^2(beta) (sin cos / q)^2 + (cos^2 - sin^2) / q)
   const LuneRange range = lune_range(g);
-  const Solve r = solve_increasing_curved(
-      [&g](double x, double* d, double* dd, double* ddd) {
-        const LuneRay l = lune_ray_at(g, x);
-        *d = l.width2 / 2;
-        const double st = l.sin_t, ct = l.cos_t, cb2 = g.cos_beta * g.cos_beta;
-        const double ir = 1 / (l.rc + g.xe * ct), k = g.xe * ct * ir;
-        const double iq = 1 / (ct * ct + g.abs_sin_beta * g.abs_sin_beta * st * st);
-        const double sc = st * ct * iq;
-        const double drc = g.xe * st * (1 - k), dre = l.re * sc * cb2;
-        const double d2rc = g.xe * ct * (1 - k) + sqr(g.xe * st) * g.one_minus_xe2 * (ir * ir * ir);
-        const double d2re = l.re * cb2 * (3 * cb2 * sc * sc + (ct - st) * (ct + st) * iq);
-        const double curv = l.rc * drc - l.re * dre;
-        const double third = (drc - dre) * (drc + dre) + l.rc * d2rc - l.re * d2re;
-        *dd = curv, *ddd = third;
-        return lune_sector_area(g, l);
-      },
-      area, range.lo, range.hi, radial_lune_guess(g, area, u_comp), 0.0, g.half_lune);
-  *it = r.iterations;
-  const LuneRay l = lune_ray_at(g, r.x);
+  const double guess = radial_lune_guess(g, area, u_comp);
+  const double z = lune_cusp_distance_guess(g, u_comp); // as parallel_lune_height's choice
+  // the angle that the distance z down the cusp's tangent (dx = z yl / xl) subtends at the
+  // ellipse centre: the cusp's law in the angle before the cusp ray
+  const double cusp_law = z * (g.dxl + g.yl * g.yl / g.xl) / (g.dxl * g.dxl + g.yl * g.yl);
+  LuneRay l;
+  if (cusp_law_is_exact(g, z)) { // the law to rounding (parallel_lune_height)
+    *it = 0;
+    l = lune_sector_to_cusp(g, cusp_law).ray;
+  } else if (u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
+             8 * z <= g.xl && g.dxl > 0) {
+    const double before = range.hi - guess; // where that rounds away, the cusp's law
+    l = radial_lune_ray_before_cusp(g, u_comp, before > 0 ? before : cusp_law, it);
+  } else {
+    const Solve r = solve_increasing_curved(
+        [&g](double x, double* d, double* dd, double* ddd) {
+          const LuneRay ray = lune_ray_at(g, x);
+          *d = ray.width2 / 2;
+          lune_ray_derivatives(g, ray, dd, ddd);
+          return lune_sector_area(g, ray);
+        },
+        area, range.lo, range.hi, guess, 0.0, g.half_lune);
+    *it = r.iterations;
+    l = lune_ray_at(g, r.x);
+  }
   const double rad = ::sqrt(l.re * l.re + s * l.width2);
   return {rad * l.cos_t, rad * l.sin_t, ray_height2(rad, l.rc, l.rb, (1 - s) * l.width2)};
 }
