@@ -557,6 +557,29 @@ void expect_inverse_is_a_preimage(T alpha, T beta, Map map, T s, T t) {
   EXPECT_LT(b.error, sizeof(T) == 4 ? 1e-7 : 1e-10) << map_name(map) << " alpha=" << alpha;
 }
 
+// Found by fuzz_core (round 11): a sphere 6e257 across seen from 2.4e-5 of its radius, its
+// centre 2e-161 below the horizon. The cusp's offset from the ellipse centre, dx_l =
+// cos(a) sin^2(b) / cos(b), underflows to the smallest subnormal, and the sweeps to the cusp
+// (which divide it by ax) took it for a number: the parallel map's t came back 4.4e-9 off
+// (at t = 7e-9) and the radial map's ray was 45 degrees off after 100 steps. Those sweeps now
+// need a normal dx_l (sweep_to_cusp_loses_less).
+TEST(MapsRegression, SweepToTheCuspNeedsANormalTangencyOffset) {
+  const Vec3<double> c{4.739229312711658e-303, 8.622156957723823e-308, 1.9843586351458787e-176};
+  const Vec3<double> p{6.444099150936363e+257, 2.49247129141e-312, 8.587390178735494e-308};
+  const Vec3<double> n{1.3949525426242146e+97, 2.889633997093773e+214, 6.444099150936363e+257};
+  const Vec2<double> u{0.5, 7.041531802087774e-09};
+  for (Map m : {Map::parallel, Map::radial}) {
+    const auto cap = ProjectedCap<double>::sphere(c, 6.443947341523311e+257, p, n, m);
+    ASSERT_EQ(cap.configuration(), Configuration::lune);
+    EXPECT_LT(cap.geometry().dxl, 1e-300); // the subnormal offset this input produces
+    int it = 0;
+    const DirectionSample<double> d = cap.sample(m, u, &it);
+    const Vec2<double> v = cap.invert(m, d.direction);
+    EXPECT_NEAR(v.y, u.y, 1e-20) << map_name(m);
+    EXPECT_LE(it, 12) << map_name(m);
+  }
+}
+
 TEST(MapsRegression, InverseReturnsAPreimage) {
   const double one_minus = 0x1.fffffep-1;
   expect_inverse_is_a_preimage<double>(0x1.ffffffffffffep-1, -0x1.4484bfeebc2ap-100, Map::radial,

@@ -334,6 +334,24 @@ NUSSELT_HOST_DEVICE inline bool cusp_law_is_exact(const CapGeometry& g, double z
   return !(z * (g.ay + g.yl) > 0x1p-27 * g.ay2_minus_yl2);
 }
 
+// Whether, within u_comp of the cusp (z its distance by the cusp's law), the lune's sweep
+// to the cusp (lune_sweep_to_cusp, radial_map.h's lune_sector_to_cusp) loses less than the
+// sweep from the bottom: within the top eighth of the area (u_comp < 1/8) L - A(y) keeps
+// ~30 ulps of L, 30 / u_comp ulps of the area still to sweep (its root was 1e-6 off at
+// u_comp = 1e-15, docs/numerics.md), and the sweep to the cusp loses the ratio 1 + R, R =
+// sin^2(beta) / (yl^2 cos^2(beta)) = (ay^2 - yl^2) / (yl^2 cos^2(alpha)): taken where
+// u_comp R < 4 (not on the thinnest lunes, whose cusp is nearly vertical: beta -> -alpha,
+// yl -> 0); where z lies below x_l / 8 (with the cusp near the top of the circle, alpha ->
+// pi/2, the tangent turns horizontal and S_c / (S_e - S_c) grows like sqrt(z / x_l): 15
+// at z = 0.007 x_l, 150 at 0.7 x_l for alpha = 1.5707); and where the cusp's offset from
+// the ellipse centre dx_l = cos(a) sin^2(b) / cos(b) is a normal number (beta ~ 1e-161
+// makes it subnormal, its digits gone: the fuzzer's find).
+NUSSELT_HOST_DEVICE inline bool sweep_to_cusp_loses_less(const CapGeometry& g, double u_comp,
+                                                         double z) {
+  return u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
+         8 * z <= g.xl && g.dxl > 0x1p-900;
+}
+
 NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
                                                     double u_comp) {
   return max_of(g.yl - lune_cusp_distance_guess(g, u_comp), area / g.kappa);

@@ -200,16 +200,8 @@ parallel_lune_height_below_cusp(const CapGeometry& g, double area, double u_comp
 }
 
 // The lune's height for `area`, started from lune_height_guess (its distance below the cusp
-// z = lune_cusp_distance_guess). Within the top eighth of the area (u_comp < 1/8) the sweep
-// from the bottom, L - A(y), keeps ~30 ulps of L, 30 / u_comp ulps of the area still to
-// sweep (its root was 1e-6 off at u_comp = 1e-15, docs/numerics.md): there the height is
-// solved below the cusp (parallel_lune_height_below_cusp), whose lune_sweep_to_cusp loses
-// the ratio 1 + R, R = sin^2(beta) / (yl^2 cos^2(beta)) = (ay^2 - yl^2) / (yl^2 cos^2(alpha)),
-// where that is the smaller loss, u_comp R < 4 (not on the thinnest lunes, whose cusp is
-// nearly vertical: beta -> -alpha, yl -> 0), and where z lies below x_l / 8: with the cusp
-// near the top of the circle (alpha -> pi/2, x_l -> 0) the tangent turns horizontal and
-// S_c / (S_e - S_c) grows like sqrt(z / x_l) (15 at z = 0.007 x_l, 150 at 0.7 x_l, alpha
-// = 1.5707).
+// z = lune_cusp_distance_guess); near the cusp solved below it where that loses less
+// (sweep_to_cusp_loses_less), and the cusp's law itself where that is the root.
 NUSSELT_HOST_DEVICE inline double parallel_lune_height(const CapGeometry& g, double area,
                                                        double u_comp, int* it) {
   const double z = lune_cusp_distance_guess(g, u_comp);
@@ -217,8 +209,7 @@ NUSSELT_HOST_DEVICE inline double parallel_lune_height(const CapGeometry& g, dou
     *it = 0;
     return g.yl - z;
   }
-  if (u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
-      8 * z <= g.xl && g.dxl > 0)
+  if (sweep_to_cusp_loses_less(g, u_comp, z))
     return parallel_lune_height_below_cusp(g, area, u_comp, z, it);
   const Solve r = solve_increasing_curved(
       [&g](double y, double* d, double* dd, double* ddd) {

@@ -300,8 +300,7 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
   if (cusp_law_is_exact(g, z)) { // the law to rounding (parallel_lune_height)
     *it = 0;
     l = lune_sector_to_cusp(g, cusp_law).ray;
-  } else if (u_comp < 0.125 && u_comp * g.ay2_minus_yl2 < 4 * g.cos2_alpha * (g.yl * g.yl) &&
-             8 * z <= g.xl && g.dxl > 0) {
+  } else if (sweep_to_cusp_loses_less(g, u_comp, z)) {
     const double before = range.hi - guess; // where that rounds away, the cusp's law
     l = radial_lune_ray_before_cusp(g, u_comp, before > 0 ? before : cusp_law, it);
   } else {
