@@ -205,55 +205,71 @@ double u_comp_of(double t) {
   return t < 0.5 ? 2 * t : 2 * (1 - t);
 }
 
-// Near the cusp (t -> 1, and its mirror t -> 0) the parallel lune's height is exact, not
-// only a root of the sweep area to that area's rounding: against the 113-bit root of
-// u_comp L = the area still to sweep, L - A(y) for the exact angles, and below 1 - t =
-// 1e-15 (t = e) a quadrature of the lune's width w(y) = sqrt(1 - y^2) - xe - ax sqrt(1 -
-// y^2 / ay^2) over [y, yl] (w keeps ~60 of 113 bits at those distances; L the set-up's),
-// in ulps of 1. The sweep
-// from the bottom, L - A(y), keeps ~30 ulps of L there: before lune_sweep_to_cusp this test
-// measured up to 2.2e9 ulps (579 of its 594 heights to 1e-14 beyond the bound).
-TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
-  const GaussLegendre gl;
-  double worst = 0;
+// The cusp tests' lunes (alpha, beta = ratio alpha): the core's geometry and the exact
+// angles' quantities in 113 bits, for f(alpha, ratio, g, lune).
+struct LuneQ {
+  q sa, ca, sb, cb, ax, ay, xe, d, yl, dxl; // d = alpha - |beta|, sb = |sin beta|
+};
+
+template <class F>
+void for_each_cusp_lune(const F& f) {
   for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
     for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
       const double beta = alpha * ratio;
       const CapGeometry g = make_cap_geometry(alpha, beta);
       ASSERT_EQ(g.config, Configuration::lune);
-      const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta)), cb = cosq(beta);
-      const q d = q(alpha) - q(std::fabs(beta)), ax = sa * sb, ay = sa, xe = ca * cb;
-      const q kappa = 2 * sinq(d / 2) * sinq(d / 2);
-      const q yl = sqrtq(sinq(d) * (sa * cb + ca * sb)) / cb;
-      // A(y) = kappa y - G(y) + ax ay G(y / ay), the area below y, for t = 1 - e
-      const auto area = [&](q y) {
-        return kappa * y - circle_gap_area_q(y) + ax * ay * circle_gap_area_q(y / ay);
-      };
-      const q L = area(yl);
-      const auto width = [&](q y) {
-        return sqrtq(1 - y * y) - xe - ax * sqrtq(1 - (y / ay) * (y / ay));
-      };
-      for (double t : cusp_ts(10)) {
-        q sigma = 0;
-        if (t > 0.5) { // L - A keeps ~80 of 113 bits down to 1 - t = 1e-14
-          q lo = 0, hi = yl;
-          for (int it = 0; it < 100; ++it) {
-            const q mid = (lo + hi) / 2;
-            (L - area(yl - mid) < u_comp_of(t) * L ? lo : hi) = mid;
-          }
-          sigma = (lo + hi) / 2;
-        } else { // far below: the width's quadrature over a distance tiny against ay - yl
-          sigma = distance_to(gl, width, yl, yl * 1e-3, u_comp_of(t) * q(g.half_lune));
-        }
-        const q y_ref = yl - sigma;
-        const double err = double(fabsq(fabsq(q(parallel_map(g, 0.5, t).y)) - y_ref)) / 0x1p-52;
-        worst = std::max(worst, err);
-        // measured 27.7 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2), above 4 only for
-        // alpha >= 1.08 and t - 1 >= -1e-2 or the thinnest lunes (-0.999): there both sweeps
-        // lose digits (L - A(y) ~30 ulps of L, lune_sweep_to_cusp the ratio S_c / (S_e - S_c))
-        EXPECT_LE(err, 40.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
-      }
+      LuneQ l;
+      l.sa = sinq(alpha), l.ca = cosq(alpha), l.sb = fabsq(sinq(beta)), l.cb = cosq(beta);
+      l.ax = l.sa * l.sb, l.ay = l.sa, l.xe = l.ca * l.cb, l.d = q(alpha) - q(std::fabs(beta));
+      l.yl = sqrtq(sinq(l.d) * (l.sa * l.cb + l.ca * l.sb)) / l.cb;
+      l.dxl = l.ca * l.sb * l.sb / l.cb;
+      f(alpha, ratio, g, l);
     }
+}
+
+// Near the cusp (t -> 1, and its mirror t -> 0) the parallel lune's height is exact, not
+// only a root of the sweep area to that area's rounding: against the 113-bit root of
+// u_comp L = the area still to sweep, L - A(y) for the exact angles, and below 1 - t =
+// 1e-15 (t = e) a quadrature of the lune's width w(y) = sqrt(1 - y^2) - xe - ax sqrt(1 -
+// y^2 / ay^2) over [y, yl] (w keeps ~60 of 113 bits at those distances; L the set-up's),
+// in ulps of 1. The sweep from the bottom, L - A(y), keeps ~30 ulps of L there: before
+// lune_sweep_to_cusp this test measured up to 2.2e9 ulps (579 of its 594 heights to 1e-14
+// beyond the bound).
+TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
+  const GaussLegendre gl;
+  double worst = 0;
+  for_each_cusp_lune([&](double alpha, double ratio, const CapGeometry& g, const LuneQ& l) {
+    const q ax = l.ax, ay = l.ay, xe = l.xe, yl = l.yl;
+    const q kappa = 2 * sinq(l.d / 2) * sinq(l.d / 2);
+    // A(y) = kappa y - G(y) + ax ay G(y / ay), the area below y, for t = 1 - e
+    const auto area = [&](q y) {
+      return kappa * y - circle_gap_area_q(y) + ax * ay * circle_gap_area_q(y / ay);
+    };
+    const q L = area(yl);
+    const auto width = [&](q y) {
+      return sqrtq(1 - y * y) - xe - ax * sqrtq(1 - (y / ay) * (y / ay));
+    };
+    for (double t : cusp_ts(10)) {
+      q sigma = 0;
+      if (t > 0.5) { // L - A keeps ~80 of 113 bits down to 1 - t = 1e-14
+        q lo = 0, hi = yl;
+        for (int it = 0; it < 100; ++it) {
+          const q mid = (lo + hi) / 2;
+          (L - area(yl - mid) < u_comp_of(t) * L ? lo : hi) = mid;
+        }
+        sigma = (lo + hi) / 2;
+      } else { // far below: the width's quadrature over a distance tiny against ay - yl
+        sigma = distance_to(gl, width, yl, yl * 1e-3, u_comp_of(t) * q(g.half_lune));
+      }
+      const q y_ref = yl - sigma;
+      const double err = double(fabsq(fabsq(q(parallel_map(g, 0.5, t).y)) - y_ref)) / 0x1p-52;
+      worst = std::max(worst, err);
+      // measured 27.7 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2), above 4 only for
+      // alpha >= 1.08 and t - 1 >= -1e-2 or the thinnest lunes (-0.999): there both sweeps
+      // lose digits (L - A(y) ~30 ulps of L, lune_sweep_to_cusp the ratio S_c / (S_e - S_c))
+      EXPECT_LE(err, 40.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
+    }
+  });
   std::printf("parallel lune near the cusp: worst %.2f ulps of 1\n", worst);
 }
 
@@ -265,32 +281,26 @@ TEST(LuneArea, ParallelLuneHeightIsExactNearTheCusp) {
 TEST(LuneArea, RadialLuneRayIsExactNearTheCusp) {
   const GaussLegendre gl;
   double worst = 0;
-  for (double alpha : {0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
-    for (double ratio : {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}) {
-      const double beta = alpha * ratio;
-      const CapGeometry g = make_cap_geometry(alpha, beta);
-      ASSERT_EQ(g.config, Configuration::lune);
-      const q sa = sinq(alpha), ca = cosq(alpha), sb = fabsq(sinq(beta)), cb = cosq(beta);
-      const q ax = sa * sb, ay = sa, xe = ca * cb, d = q(alpha) - q(std::fabs(beta));
-      const q yl = sqrtq(sinq(d) * (sa * cb + ca * sb)) / cb, dxl = ca * sb * sb / cb;
-      const q phi_l = atan2q(yl, dxl);
-      const auto density = [&](q th) {
-        const q c = cosq(th), s = sinq(th);
-        const q rc = sqrtq(1 - xe * xe * s * s) - xe * c;
-        return (rc * rc - ax * ax * ay * ay / (ay * ay * c * c + ax * ax * s * s)) / 2;
-      };
-      for (double t : cusp_ts(1000)) {
-        const q delta = distance_to(gl, density, phi_l, phi_l, u_comp_of(t) * q(g.half_lune));
-        const PlanePoint p = radial_map(g, 0.5, t);
-        const q theta = atan2q(fabsq(q(p.y)), q(p.dx));
-        const double err = double(fabsq(theta - (phi_l - delta))) / 0x1p-52;
-        worst = std::max(worst, err);
-        // measured 42.6 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2; as the parallel map's
-        // worst, where neither sweep keeps more); off this grid, 106 on the thinnest lunes
-        // (-0.999) at t = 1e-37 (the cusp's law turned into an angle there)
-        EXPECT_LE(err, 64.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
-      }
+  for_each_cusp_lune([&](double alpha, double ratio, const CapGeometry& g, const LuneQ& l) {
+    const q ax = l.ax, ay = l.ay, xe = l.xe, yl = l.yl, dxl = l.dxl;
+    const q phi_l = atan2q(yl, dxl);
+    const auto density = [&](q th) {
+      const q c = cosq(th), s = sinq(th);
+      const q rc = sqrtq(1 - xe * xe * s * s) - xe * c;
+      return (rc * rc - ax * ax * ay * ay / (ay * ay * c * c + ax * ax * s * s)) / 2;
+    };
+    for (double t : cusp_ts(1000)) {
+      const q delta = distance_to(gl, density, phi_l, phi_l, u_comp_of(t) * q(g.half_lune));
+      const PlanePoint p = radial_map(g, 0.5, t);
+      const q theta = atan2q(fabsq(q(p.y)), q(p.dx));
+      const double err = double(fabsq(theta - (phi_l - delta))) / 0x1p-52;
+      worst = std::max(worst, err);
+      // measured 42.6 (alpha 1.08, beta / alpha = -0.8, t = 1 - 1e-2; as the parallel map's
+      // worst, where neither sweep keeps more); off this grid, 106 on the thinnest lunes
+      // (-0.999) at t = 1e-37 (the cusp's law turned into an angle there)
+      EXPECT_LE(err, 64.0) << "alpha " << alpha << " beta/alpha " << ratio << " t " << t;
     }
+  });
   std::printf("radial lune near the cusp: worst %.2f ulps of 1\n", worst);
 }
 
