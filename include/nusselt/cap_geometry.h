@@ -352,9 +352,10 @@ NUSSELT_HOST_DEVICE inline bool sweep_to_cusp_loses_less(const CapGeometry& g, d
          8 * z <= g.xl && g.dxl > 0x1p-900;
 }
 
-NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
-                                                    double u_comp) {
-  return max_of(g.yl - lune_cusp_distance_guess(g, u_comp), area / g.kappa);
+// The height guess from z = lune_cusp_distance_guess (the maps need z for their choices
+// too: one cube root per sample).
+NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area, double z) {
+  return max_of(g.yl - z, area / g.kappa);
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:

@@ -201,9 +201,8 @@ NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const L
 // two sweeps differ, but both follow the lune's shape: for a sun-sized lune at the horizon
 // the area lies within ~alpha of the vertical ray, where a guess linear in the angle
 // (phi_l (1 - sqrt(1 - u))) took 7 or more steps for 40 % of the samples.
-NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area,
-                                                    double u_comp) {
-  const double y = min_of(g.yl, lune_height_guess(g, area, u_comp));
+NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area, double z) {
+  const double y = min_of(g.yl, lune_height_guess(g, area, z));
   const double half = ellipse_half_width(g, y);
   const double dx = half + ellipse_circle_gap(g, y, half, circle_at(g, y).c) / 2;
   return g.lune_rays_from_top ? -arctan2(dx, y) : arctan2(y, dx);
@@ -291,7 +290,6 @@ radial_lune_ray_before_cusp(const CapGeometry& g, double u_comp, double guess, i
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline PlanePoint
 radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it) {
   const LuneRange range = lune_range(g);
-  const double guess = radial_lune_guess(g, area, u_comp);
   const double z = lune_cusp_distance_guess(g, u_comp); // as parallel_lune_height's choice
   // the angle that the distance z down the cusp's tangent (dx = z yl / xl) subtends at the
   // ellipse centre: the cusp's law in the angle before the cusp ray
@@ -301,7 +299,7 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
     *it = 0;
     l = lune_sector_to_cusp(g, cusp_law).ray;
   } else if (sweep_to_cusp_loses_less(g, u_comp, z)) {
-    const double before = range.hi - guess; // where that rounds away, the cusp's law
+    const double before = range.hi - radial_lune_guess(g, area, z); // rounded away: the law
     l = radial_lune_ray_before_cusp(g, u_comp, before > 0 ? before : cusp_law, it);
   } else {
     const Solve r = solve_increasing_curved(
@@ -311,7 +309,7 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
           lune_ray_derivatives(g, ray, dd, ddd);
           return lune_sector_area(g, ray);
         },
-        area, range.lo, range.hi, guess, 0.0, g.half_lune);
+        area, range.lo, range.hi, radial_lune_guess(g, area, z), 0.0, g.half_lune);
     *it = r.iterations;
     l = lune_ray_at(g, r.x);
   }
