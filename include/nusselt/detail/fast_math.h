@@ -177,35 +177,27 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos small_angle_sin_cos(double x) {
 // x^27/27 < 1e-25 relative); above it x is reduced against c = i/8 (the nearest, or the
 // one below: the reduced argument is then non-negative, no cancellation at small x) by
 // atan x = atan c + atan((x - c)/(1 + x c)), |reduced| <= 1/16, with atan(c) in two parts
-// (hi: the nearest double, lo: the rest).
+// (hi: the nearest double, lo: the rest). Both series' tails by Estrin's scheme (pairs of
+// terms, then powers w^2, w^4, w^8 of w = x^2): the solves' evaluations wait on their
+// arctangents, and Horner's rule was a chain of 12 (7) multiply-adds. The tail is scaled by
+// x^3 (t^3) before it meets x, so its evaluation order moves the result by far less than
+// an ulp.
 NUSSELT_HOST_DEVICE inline double atan_unit(double x) {
   if (x < 0.125) {
-    const double x2 = x * x;
-    double p = 1.0 / 25;
-    p = -1.0 / 23 + x2 * p;
-    p = 1.0 / 21 + x2 * p;
-    p = -1.0 / 19 + x2 * p;
-    p = 1.0 / 17 + x2 * p;
-    p = -1.0 / 15 + x2 * p;
-    p = 1.0 / 13 + x2 * p;
-    p = -1.0 / 11 + x2 * p;
-    p = 1.0 / 9 + x2 * p;
-    p = -1.0 / 7 + x2 * p;
-    p = 1.0 / 5 + x2 * p;
-    p = -1.0 / 3 + x2 * p;
-    return x + x * x2 * p;
+    const double w = x * x, w2 = w * w, w4 = w2 * w2;
+    const double e0 = -1.0 / 3 + w * (1.0 / 5), e1 = -1.0 / 7 + w * (1.0 / 9);
+    const double e2 = -1.0 / 11 + w * (1.0 / 13), e3 = -1.0 / 15 + w * (1.0 / 17);
+    const double e4 = -1.0 / 19 + w * (1.0 / 21), e5 = -1.0 / 23 + w * (1.0 / 25);
+    const double p = (e0 + w2 * e1) + w4 * ((e2 + w2 * e3) + w4 * (e4 + w2 * e5));
+    return x + x * w * p;
   }
   const int i = x < 0.1875 ? 1 : int(x * 8 + 0.5);
   const double c = i * 0.125;
   const double t = (x - c) / (1 + x * c); // x - c is exact (x in [c/2, 2c])
-  const double t2 = t * t;
-  double p = -1.0 / 15;
-  p = 1.0 / 13 + t2 * p;
-  p = -1.0 / 11 + t2 * p;
-  p = 1.0 / 9 + t2 * p;
-  p = -1.0 / 7 + t2 * p;
-  p = 1.0 / 5 + t2 * p;
-  p = -1.0 / 3 + t2 * p;
+  const double t2 = t * t, t4 = t2 * t2;
+  const double e0 = -1.0 / 3 + t2 * (1.0 / 5), e1 = -1.0 / 7 + t2 * (1.0 / 9);
+  const double e2 = -1.0 / 11 + t2 * (1.0 / 13);
+  const double p = (e0 + t4 * e1) + (t4 * t4) * (e2 + t4 * (-1.0 / 15));
   // atan(i/8) = hi + lo; a switch of constants (a read-only table once compiled, and
   // valid device code, unlike a local array, which is rebuilt on the stack at every call)
   double hi = 0, lo = 0;

@@ -20,22 +20,19 @@ NUSSELT_HOST_DEVICE inline double one_minus_cos(double x) {
 
 // x - sin(x), given sin(x) where the caller knows it. Below |x| = 1 the Taylor series  x^3/3! -
 // x^5/5! + ... - x^19/19! (truncation < 1e-17 relative); above it the direct difference loses < 3
-// bits.
+// bits. The first two terms by Horner's rule, which carry the rounding of the result (the rest
+// adds at most 1/840 of it), the tail by Estrin's scheme: the lune's sweep areas wait on this
+// (twice per G(y)), and Horner's rule through all nine was a chain of 9 multiply-adds.
 NUSSELT_HOST_DEVICE inline double x_minus_sin(double x, double sin_x) {
   const double a = ::fabs(x);
   if (a >= 1) return x - sin_x;
-  const double x2 = x * x;
-  // 1/(2k+1)! for k = 1..9, alternating signs, Horner in x^2.
-  double p = 1.0 / 121645100408832000.0; // 1/19!
-  p = 1.0 / 355687428096000.0 - x2 * p;  // 1/17!
-  p = 1.0 / 1307674368000.0 - x2 * p;    // 1/15!
-  p = 1.0 / 6227020800.0 - x2 * p;       // 1/13!
-  p = 1.0 / 39916800.0 - x2 * p;         // 1/11!
-  p = 1.0 / 362880.0 - x2 * p;           // 1/9!
-  p = 1.0 / 5040.0 - x2 * p;             // 1/7!
-  p = 1.0 / 120.0 - x2 * p;              // 1/5!
-  p = 1.0 / 6.0 - x2 * p;                // 1/3!
-  return x * x2 * p;
+  const double w = x * x, w2 = w * w, w4 = w2 * w2;
+  // 1/(2k+1)! for k = 3..9 with alternating signs, in powers of w = x^2
+  const double e0 = 1.0 / 5040.0 - w * (1.0 / 362880.0);                           // 1/7!, 1/9!
+  const double e1 = 1.0 / 39916800.0 - w * (1.0 / 6227020800.0);                   // 1/11!, 1/13!
+  const double e2 = 1.0 / 1307674368000.0 - w * (1.0 / 355687428096000.0);         // 1/15!, 1/17!
+  const double q = (e0 + w2 * e1) + w4 * (e2 + w2 * (1.0 / 121645100408832000.0)); // 1/19!
+  return x * w * (1.0 / 6.0 - w * (1.0 / 120.0 - w * q));                          // 1/3!, 1/5!
 }
 
 NUSSELT_HOST_DEVICE inline double x_minus_sin(double x) {
@@ -105,27 +102,39 @@ NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
 //   d = sum C_k v^(2k+1) S_k / (2k + 1)   (D(y, a) / ((1 - a^2) a^3), from k = 2)
 //   g = sum C_k v^(2k+1) / (2k + 1)       (G(v) less its first term v^3 / 6)
 // given p = v^(2K+1) and sk = S_K (S_{k+1} = 1 + a^2 S_k), unrolled with the coefficients as
-// literals: no division in the loop (two per term had made it throughput-bound). Stops when
-// a term adds less than 1e-17 of d, tested at every odd k (one term more, below that, costs
-// less than the test on every term: 26 instructions per parallel lune sample); g's terms,
-// relative to g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 13). v <= 1/2
-// needs at most 29 terms, v^2 <= 1/2 (lune_sweep, a -> 1) 53; k = 63 is never reached.
+// literals: no division in the loop (two per term had made it throughput-bound). The even
+// and the odd terms are two independent chains, each stepping by two terms (p v^4 and
+// S_{k+2} = (1 + a^2) + a^4 S_k), with sums of their own: the solves' evaluations wait on
+// this loop, and one chain of S_{k+1} = 1 + a^2 S_k took a multiply and an add per term.
+// Stops when an odd term adds less than 1e-17 of the even terms' d (at most half of d, so
+// at most one pair more than a test against the whole sum); g's terms, relative to
+// g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 13). v <= 1/2 needs at most
+// 29 terms, v^2 <= 1/2 (lune_sweep, a -> 1) 53; k = 63 is never reached.
 struct GapSeries {
   double d, g;
 };
 
+// The step of both chains by two terms.
+struct GapSeriesStep {
+  double v4, b, a4; // v^4, 1 + a^2, a^4
+};
+
 template <int K>
-NUSSELT_HOST_DEVICE NUSSELT_INLINE GapSeries gap_series(double p, double sk, double v2, double a2,
-                                                        GapSeries sum) {
-  constexpr double c = gap_series_coefficient(K);
-  const double term = c * p, dterm = term * sk;
-  sum.d += dterm;
-  sum.g += term;
-  if constexpr (K == 63) {
-    return sum;
+NUSSELT_HOST_DEVICE NUSSELT_INLINE GapSeries gap_series(double p, double sk, double p1, double sk1,
+                                                        const GapSeriesStep& st, GapSeries even,
+                                                        GapSeries odd) {
+  constexpr double c = gap_series_coefficient(K), c1 = gap_series_coefficient(K + 1);
+  const double term = c * p, term1 = c1 * p1, dterm1 = term1 * sk1;
+  even.d += term * sk;
+  even.g += term;
+  odd.d += dterm1;
+  odd.g += term1;
+  if constexpr (K + 1 >= 63) {
+    return {even.d + odd.d, even.g + odd.g};
   } else {
-    if (K % 2 == 1 && dterm <= 1e-17 * sum.d) return sum;
-    return gap_series<K + 1>(p * v2, 1 + a2 * sk, v2, a2, sum);
+    if (dterm1 <= 1e-17 * even.d) return {even.d + odd.d, even.g + odd.g};
+    return gap_series<K + 2>(p * st.v4, st.b + st.a4 * sk, p1 * st.v4, st.b + st.a4 * sk1, st, even,
+                             odd);
   }
 }
 
@@ -133,8 +142,8 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE GapSeries gap_series(double p, double sk, dou
 // inlined into every sweep area grew the unit past GCC's inlining limits (sample() and the
 // normal's set-up went out of line, +18 % instructions on the whole ellipse).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline GapSeries gap_series_sums(double v, double a2) {
-  const double v2 = v * v;
-  return gap_series<2>(v2 * v2 * v, 1, v2, a2, {0, 0});
+  const double v2 = v * v, p = v2 * v2 * v; // v^5: k = 2, S_2 = 1
+  return gap_series<2>(p, 1, p * v2, 1 + a2, {v2 * v2, 1 + a2, a2 * a2}, {0, 0}, {0, 0});
 }
 
 // h(w) = (G(v) - v^3/6) / v^5 at w = v^2 in [0, 1/4] (the series g above divided by v^5):
