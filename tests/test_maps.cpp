@@ -300,7 +300,7 @@ TEST(Maps, InversionIterationsAreBounded) {
 // grid of lunes (alpha, beta = ratio alpha), heights t and chord positions s = 0, 1/2.
 struct LuneSteps {
   int worst_par = 0, worst_rad = 0;
-  double mean_par = 0;
+  double mean_par = 0, mean_rad = 0;
 };
 
 LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
@@ -320,11 +320,34 @@ LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
           r.mean_par += it;
           radial_map(g, s, t, &it);
           r.worst_rad = std::max(r.worst_rad, it);
+          r.mean_rad += it;
           ++samples;
         }
     }
   r.mean_par /= samples;
+  r.mean_rad /= samples;
   return r;
+}
+
+// Over the whole lune (t on a uniform grid, no end points), the inversions' mean steps:
+// above the middle of the area the height guess follows the lune's shape between the
+// triangle's and the cusp's laws (lune_shape_distance), close enough for the fourth-order
+// step that the second step's prediction ends the solve. With the two laws alone, 2.34
+// (parallel) and 2.41 (radial: its guess is the ray through the parallel map's chord), most
+// samples above the middle taking a third step. Measured 2.03 and 2.17 (the bench's dense
+// sweep, which has the ends, 1.92 and 1.94: docs/performance.md, round 12).
+TEST(Maps, LuneInversionsTakeAboutTwoStepsOnAverage) {
+  std::vector<double> ts;
+  for (int k = 1; k < 64; ++k) ts.push_back(k / 64.0);
+  const LuneSteps r =
+      lune_inversion_steps({0.00465, 0.05, 0.2, 0.4, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
+                           {-0.95, -0.8, -0.65, -0.5, -0.35, -0.2, -0.05}, ts);
+  std::printf("steps over the lune: parallel mean %.3f (max %d), radial mean %.3f (max %d)\n",
+              r.mean_par, r.worst_par, r.mean_rad, r.worst_rad);
+  EXPECT_LE(r.mean_par, 2.1);
+  EXPECT_LE(r.mean_rad, 2.25);
+  EXPECT_LE(r.worst_par, 4);
+  EXPECT_LE(r.worst_rad, 6);
 }
 
 // Near a lune's cusp (t -> 1 and its mirror t -> 0) the sweep area flattens (f' -> 0) and
@@ -562,21 +585,26 @@ void expect_inverse_is_a_preimage(T alpha, T beta, Map map, T s, T t) {
 // cos(a) sin^2(b) / cos(b), underflows to the smallest subnormal, and the sweeps to the cusp
 // (which divide it by ax) took it for a number: the parallel map's t came back 4.4e-9 off
 // (at t = 7e-9) and the radial map's ray was 45 degrees off after 100 steps. Those sweeps now
-// need a normal dx_l (sweep_to_cusp_loses_less).
+// need a normal dx_l (sweep_to_cusp_loses_less), and this lune is solved from the bottom,
+// where L - A(y) keeps ~30 ulps of L near the cusp: the round trip of t is absolute, to a few
+// ulps of 1/2 (measured 5e-18 to 8e-17 at the t below on the round-11 core, 6e-17 on round
+// 12's, whose height guess starts the solve elsewhere; 1e-20 at the fuzzer's own t was that
+// solve's luck).
 TEST(MapsRegression, SweepToTheCuspNeedsANormalTangencyOffset) {
   const Vec3<double> c{4.739229312711658e-303, 8.622156957723823e-308, 1.9843586351458787e-176};
   const Vec3<double> p{6.444099150936363e+257, 2.49247129141e-312, 8.587390178735494e-308};
   const Vec3<double> n{1.3949525426242146e+97, 2.889633997093773e+214, 6.444099150936363e+257};
-  const Vec2<double> u{0.5, 7.041531802087774e-09};
   for (Map m : {Map::parallel, Map::radial}) {
     const auto cap = ProjectedCap<double>::sphere(c, 6.443947341523311e+257, p, n, m);
     ASSERT_EQ(cap.configuration(), Configuration::lune);
     EXPECT_LT(cap.geometry().dxl, 1e-300); // the subnormal offset this input produces
-    int it = 0;
-    const DirectionSample<double> d = cap.sample(m, u, &it);
-    const Vec2<double> v = cap.invert(m, d.direction);
-    EXPECT_NEAR(v.y, u.y, 1e-20) << map_name(m);
-    EXPECT_LE(it, 12) << map_name(m);
+    for (double t : {7.041531802087774e-09, 1e-8, 3e-8, 1e-7, 1e-6, 1e-4}) {
+      int it = 0;
+      const DirectionSample<double> d = cap.sample(m, {0.5, t}, &it);
+      const Vec2<double> v = cap.invert(m, d.direction);
+      EXPECT_NEAR(v.y, t, 1e-15) << map_name(m) << " t=" << t;
+      EXPECT_LE(it, 12) << map_name(m) << " t=" << t;
+    }
   }
 }
 

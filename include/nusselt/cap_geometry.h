@@ -352,10 +352,36 @@ NUSSELT_HOST_DEVICE inline bool sweep_to_cusp_loses_less(const CapGeometry& g, d
          8 * z <= g.xl && g.dxl > 0x1p-900;
 }
 
+// The lune's shape between the two laws, above the middle of its area (u_comp <= 1/2): z
+// (1 + q Q(q, m)), q = sqrt(2 u_comp), m = (2 - k) / (3/4) with k = kappa yl / L, the width at
+// the bottom over the mean width (2 for a triangle; smaller the more the lune's area lies
+// near its cusp). Q, of degree 4 in (q, m), is a least-squares fit of the distance's error
+// over lunes of every size (tools/lune_guess.py: median error 2-7 % of yl -> 0.15 %, which
+// the fourth-order step then takes to 1e-10 or below, so that the second step's prediction
+// stops the solve). Only a guess: a poor one costs steps, never accuracy, and one outside
+// (0, yl) is not taken.
+NUSSELT_HOST_DEVICE inline double lune_shape_distance(const CapGeometry& g, double u_comp,
+                                                      double z) {
+  const double q = ::sqrt(2 * u_comp), m = (2 - g.kappa * g.yl / g.half_lune) * (4.0 / 3);
+  const double p0 =
+      0.74529054421197738 +
+      m * (3.7580929303085342 +
+           m * (-10.349333686611072 + m * (3.1988720414167946 + m * -0.44328272727828866)));
+  const double p1 = -1.9505429080435168 +
+                    m * (-6.9555674331027459 + m * (18.131244218448209 + m * -2.5622784178720757));
+  const double p2 = 1.8838195900027899 + m * (1.6058178974819906 + m * -8.2154288891839595);
+  const double p3 = -0.34319147942899386 + m * 1.5843676607200226;
+  const double shaped =
+      z * (1 + q * (p0 + q * (p1 + q * (p2 + q * (p3 + q * -0.31249700912366196)))));
+  return shaped > 0 && shaped < g.yl ? shaped : z;
+}
+
 // The height guess from z = lune_cusp_distance_guess (the maps need z for their choices
-// too: one cube root per sample).
-NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area, double z) {
-  return max_of(g.yl - z, area / g.kappa);
+// too: one cube root per sample), shaped above the middle of the area.
+NUSSELT_HOST_DEVICE inline double lune_height_guess(const CapGeometry& g, double area,
+                                                    double u_comp, double z) {
+  const double zs = u_comp <= 0.5 ? lune_shape_distance(g, u_comp, z) : z;
+  return max_of(g.yl - zs, area / g.kappa);
 }
 
 // ArC expressed through psi, the polar angle about the origin of the circle point:

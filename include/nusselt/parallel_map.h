@@ -218,7 +218,7 @@ NUSSELT_HOST_DEVICE inline double parallel_lune_height(const CapGeometry& g, dou
         lune_width_derivatives(g, y, half, c, dd, ddd);
         return lune_sweep_area(g, y);
       },
-      area, 0.0, g.yl, lune_height_guess(g, area, z), 0.0, g.half_lune);
+      area, 0.0, g.yl, lune_height_guess(g, area, u_comp, z), 0.0, g.half_lune);
   *it = r.iterations;
   return r.x;
 }

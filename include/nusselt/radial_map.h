@@ -201,8 +201,9 @@ NUSSELT_HOST_DEVICE inline double lune_sector_area(const CapGeometry& g, const L
 // two sweeps differ, but both follow the lune's shape: for a sun-sized lune at the horizon
 // the area lies within ~alpha of the vertical ray, where a guess linear in the angle
 // (phi_l (1 - sqrt(1 - u))) took 7 or more steps for 40 % of the samples.
-NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area, double z) {
-  const double y = min_of(g.yl, lune_height_guess(g, area, z));
+NUSSELT_HOST_DEVICE inline double radial_lune_guess(const CapGeometry& g, double area,
+                                                    double u_comp, double z) {
+  const double y = min_of(g.yl, lune_height_guess(g, area, u_comp, z));
   const double half = ellipse_half_width(g, y);
   const double dx = half + ellipse_circle_gap(g, y, half, circle_at(g, y).c) / 2;
   return g.lune_rays_from_top ? -arctan2(dx, y) : arctan2(y, dx);
@@ -299,7 +300,7 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
     *it = 0;
     l = lune_sector_to_cusp(g, cusp_law).ray;
   } else if (sweep_to_cusp_loses_less(g, u_comp, z)) {
-    const double before = range.hi - radial_lune_guess(g, area, z); // rounded away: the law
+    const double before = range.hi - radial_lune_guess(g, area, u_comp, z); // rounded away: the law
     l = radial_lune_ray_before_cusp(g, u_comp, before > 0 ? before : cusp_law, it);
   } else {
     const Solve r = solve_increasing_curved(
@@ -309,7 +310,7 @@ radial_lune(const CapGeometry& g, double s, double area, double u_comp, int* it)
           lune_ray_derivatives(g, ray, dd, ddd);
           return lune_sector_area(g, ray);
         },
-        area, range.lo, range.hi, radial_lune_guess(g, area, z), 0.0, g.half_lune);
+        area, range.lo, range.hi, radial_lune_guess(g, area, u_comp, z), 0.0, g.half_lune);
     *it = r.iterations;
     l = lune_ray_at(g, r.x);
   }
