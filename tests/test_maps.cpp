@@ -350,6 +350,35 @@ TEST(Maps, LuneInversionsTakeAboutTwoStepsOnAverage) {
   EXPECT_LE(r.worst_rad, 6);
 }
 
+// The parallel map's ellipse+lune below the tangency height (the lower band): its guess is
+// the root of the cubic Hermite model of the band's area, exact at both ends with the
+// chord's width there (lower_band_guess). From the linear guess (a constant width), 2.76
+// steps on average on this grid, max 5; measured 2.12, max 3.
+TEST(Maps, LowerBandInversionTakesAboutTwoStepsOnAverage) {
+  double mean = 0;
+  int samples = 0, worst = 0;
+  for (double alpha : {0.00465, 0.05, 0.2, 0.4, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
+    for (double ratio : {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95}) {
+      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
+      ASSERT_EQ(g.config, Configuration::ellipse_lune) << alpha << " " << ratio;
+      for (int k = 1; k < 64; ++k)
+        for (double s : {0.0, 0.5}) {
+          const double t = k / 64.0;
+          if (std::fabs(2 * t - 1) * g.projected_solid_angle / 2 > g.parallel_switch) continue;
+          int it = 0;
+          parallel_map(g, s, t, &it);
+          mean += it;
+          worst = std::max(worst, it);
+          ++samples;
+        }
+    }
+  mean /= samples;
+  std::printf("lower band: %d samples, mean %.3f steps, max %d\n", samples, mean, worst);
+  EXPECT_GT(samples, 5000);
+  EXPECT_LE(mean, 2.25);
+  EXPECT_LE(worst, 4);
+}
+
 // Near a lune's cusp (t -> 1 and its mirror t -> 0) the sweep area flattens (f' -> 0) and
 // its rounding exceeds what f' can resolve: the guess follows the cusp's law (z^3, not the
 // triangle's z^2: lune_height_guess) and the solve stops where f's noise drives the steps

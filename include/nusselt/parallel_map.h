@@ -145,6 +145,23 @@ NUSSELT_HOST_DEVICE inline double lower_band_area(const CapGeometry& g, double y
   return s.area + 2 * ellipse_sweep_area(g, s);
 }
 
+// The lower band's height guess: the root of the cubic Hermite model of its area, A(0) = 0,
+// A'(0) = w0 = 1 - xe + ax = eps + ax (the chord at y = 0), A(yl) = P (parallel_switch) and
+// A'(yl) = w1 = dxl + x_ell(yl) = 2 dxl (x_ell(yl) = |sin b| sqrt(ay^2 - yl^2) = dxl), by two
+// Newton steps on the model from the linear guess yl area / P. The linear guess alone
+// (the band's width taken as constant) left 54 % of the dense sweep's samples a third
+// step: mean 2.40 -> 1.87. Only a guess: one outside (0, yl) starts the solve at the midpoint.
+NUSSELT_HOST_DEVICE inline double lower_band_guess(const CapGeometry& g, double area) {
+  const double yl = g.yl, w0 = g.eps + g.ax, p = g.parallel_switch;
+  const double excess = p - w0 * yl, dw = 2 * g.dxl - w0; // beyond the constant width w0
+  const double c = (dw - 2 * excess / yl) / (yl * yl),
+               b = (excess - c * (yl * yl * yl)) / (yl * yl);
+  double y = yl * area / p;
+  for (int i = 0; i < 2; ++i)
+    y -= (y * (w0 + y * (b + y * c)) - area) / (w0 + y * (2 * b + 3 * c * y));
+  return y;
+}
+
 // f' = w(y) = (c - xe) + x_ell, f'' = w'(y) = -y (1 / c + sin^2(beta) / x_ell) and
 // f''' = w''(y) = -(1 / c^3 + sin^2(beta) ax^2 / x_ell^3) (x_ell^2 + sin^2(beta) y^2 = ax^2):
 // taylor_step's fourth-order step; as in the lune, the derivatives only shape the step.
@@ -160,7 +177,7 @@ parallel_lower_band(const CapGeometry& g, double s, double area, int* it) {
         *dd = curv, *ddd = third;
         return lower_band_area(g, y);
       },
-      area, 0.0, g.yl, g.yl * area / g.parallel_switch, 0.0, g.parallel_switch);
+      area, 0.0, g.yl, lower_band_guess(g, area), 0.0, g.parallel_switch);
   *it = r.iterations;
   const double y = r.x, half = ellipse_half_width(g, y);
   const CircleAt ca = circle_at(g, y);
