@@ -101,11 +101,12 @@ NUSSELT_HOST_DEVICE constexpr double gap_series_coefficient(int k) {
 // The two positive series below v = 1/2 (v^2 = 1/2 for a -> 1), summed together from k = K:
 //   d = sum C_k v^(2k+1) S_k / (2k + 1)   (D(y, a) / ((1 - a^2) a^3), from k = 2)
 //   g = sum C_k v^(2k+1) / (2k + 1)       (G(v) less its first term v^3 / 6)
-// given p = v^(2K+1) and sk = S_K (S_{k+1} = 1 + a^2 S_k), unrolled with the coefficients as
-// literals: no division in the loop (two per term had made it throughput-bound). The even
-// and the odd terms are two independent chains, each stepping by two terms (p v^4 and
-// S_{k+2} = (1 + a^2) + a^4 S_k), with sums of their own: the solves' evaluations wait on
-// this loop, and one chain of S_{k+1} = 1 + a^2 S_k took a multiply and an add per term.
+// given p = v^(2K+1), sk = S_K (S_{k+1} = 1 + a^2 S_k) and the next term's p1 = p v^2,
+// sk1 = S_{K+1}, unrolled with the coefficients as literals: no division in the loop (two
+// per term had made it throughput-bound). The even and the odd terms are two independent
+// chains, each stepping by two terms (p v^4 and S_{k+2} = (1 + a^2) + a^4 S_k), with sums of
+// their own: the solves' evaluations wait on this loop, and one chain of S_{k+1} = 1 + a^2 S_k
+// took a multiply and an add per term.
 // Stops when an odd term adds less than 1e-17 of the even terms' d (at most half of d, so
 // at most one pair more than a test against the whole sum); g's terms, relative to
 // g >= v^3 / 6, are then smaller still (by S_k 40 / (6 v^2) >= 13). v <= 1/2 needs at most
