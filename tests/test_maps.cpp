@@ -296,24 +296,26 @@ TEST(Maps, InversionIterationsAreBounded) {
   EXPECT_LE(worst_rad, 12);
 }
 
-// The most Newton steps of both maps' lune inversions (and the parallel map's mean) over a
-// grid of lunes (alpha, beta = ratio alpha), heights t and chord positions s = 0, 1/2.
-struct LuneSteps {
-  int worst_par = 0, worst_rad = 0;
+// The most and the mean Newton steps of both maps' inversions over a grid of caps of one
+// configuration (alpha, beta = ratio alpha), heights t and chord positions s = 0, 1/2, those
+// samples only for which keep(g, t) holds.
+struct InversionSteps {
+  int worst_par = 0, worst_rad = 0, samples = 0;
   double mean_par = 0, mean_rad = 0;
 };
 
-LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
-                               std::initializer_list<double> ratios,
-                               const std::vector<double>& ts) {
-  LuneSteps r;
-  int samples = 0;
+template <class Keep>
+InversionSteps inversion_steps(Configuration config, std::initializer_list<double> alphas,
+                               std::initializer_list<double> ratios, const std::vector<double>& ts,
+                               Keep keep) {
+  InversionSteps r;
   for (double alpha : alphas)
     for (double ratio : ratios) {
       const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
-      EXPECT_EQ(g.config, Configuration::lune) << alpha << " " << ratio;
+      EXPECT_EQ(g.config, config) << alpha << " " << ratio;
       for (double t : ts)
         for (double s : {0.0, 0.5}) {
+          if (!keep(g, t)) continue;
           int it = 0;
           parallel_map(g, s, t, &it);
           r.worst_par = std::max(r.worst_par, it);
@@ -321,12 +323,25 @@ LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
           radial_map(g, s, t, &it);
           r.worst_rad = std::max(r.worst_rad, it);
           r.mean_rad += it;
-          ++samples;
+          ++r.samples;
         }
     }
-  r.mean_par /= samples;
-  r.mean_rad /= samples;
+  r.mean_par /= r.samples;
+  r.mean_rad /= r.samples;
   return r;
+}
+
+InversionSteps lune_inversion_steps(std::initializer_list<double> alphas,
+                                    std::initializer_list<double> ratios,
+                                    const std::vector<double>& ts) {
+  return inversion_steps(Configuration::lune, alphas, ratios, ts,
+                         [](const CapGeometry&, double) { return true; });
+}
+
+std::vector<double> uniform_ts() {
+  std::vector<double> ts;
+  for (int k = 1; k < 64; ++k) ts.push_back(k / 64.0);
+  return ts;
 }
 
 // Over the whole lune (t on a uniform grid, no end points), the inversions' mean steps:
@@ -337,11 +352,9 @@ LuneSteps lune_inversion_steps(std::initializer_list<double> alphas,
 // samples above the middle taking a third step. Measured 2.03 and 2.17 (the bench's dense
 // sweep, which has the ends, 1.92 and 1.94: docs/performance.md, round 12).
 TEST(Maps, LuneInversionsTakeAboutTwoStepsOnAverage) {
-  std::vector<double> ts;
-  for (int k = 1; k < 64; ++k) ts.push_back(k / 64.0);
-  const LuneSteps r =
+  const InversionSteps r =
       lune_inversion_steps({0.00465, 0.05, 0.2, 0.4, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
-                           {-0.95, -0.8, -0.65, -0.5, -0.35, -0.2, -0.05}, ts);
+                           {-0.95, -0.8, -0.65, -0.5, -0.35, -0.2, -0.05}, uniform_ts());
   std::printf("steps over the lune: parallel mean %.3f (max %d), radial mean %.3f (max %d)\n",
               r.mean_par, r.worst_par, r.mean_rad, r.worst_rad);
   EXPECT_LE(r.mean_par, 2.1);
@@ -355,28 +368,16 @@ TEST(Maps, LuneInversionsTakeAboutTwoStepsOnAverage) {
 // chord's width there (lower_band_guess). From the linear guess (a constant width), 2.76
 // steps on average on this grid, max 5; measured 2.12, max 3.
 TEST(Maps, LowerBandInversionTakesAboutTwoStepsOnAverage) {
-  double mean = 0;
-  int samples = 0, worst = 0;
-  for (double alpha : {0.00465, 0.05, 0.2, 0.4, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5})
-    for (double ratio : {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95}) {
-      const CapGeometry g = make_cap_geometry(alpha, alpha * ratio);
-      ASSERT_EQ(g.config, Configuration::ellipse_lune) << alpha << " " << ratio;
-      for (int k = 1; k < 64; ++k)
-        for (double s : {0.0, 0.5}) {
-          const double t = k / 64.0;
-          if (std::fabs(2 * t - 1) * g.projected_solid_angle / 2 > g.parallel_switch) continue;
-          int it = 0;
-          parallel_map(g, s, t, &it);
-          mean += it;
-          worst = std::max(worst, it);
-          ++samples;
-        }
-    }
-  mean /= samples;
-  std::printf("lower band: %d samples, mean %.3f steps, max %d\n", samples, mean, worst);
-  EXPECT_GT(samples, 5000);
-  EXPECT_LE(mean, 2.25);
-  EXPECT_LE(worst, 4);
+  const InversionSteps r = inversion_steps(
+      Configuration::ellipse_lune, {0.00465, 0.05, 0.2, 0.4, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
+      {0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95}, uniform_ts(), [](const CapGeometry& g, double t) {
+        return std::fabs(2 * t - 1) * g.projected_solid_angle / 2 <= g.parallel_switch;
+      });
+  std::printf("lower band: %d samples, mean %.3f steps, max %d\n", r.samples, r.mean_par,
+              r.worst_par);
+  EXPECT_GT(r.samples, 5000);
+  EXPECT_LE(r.mean_par, 2.25);
+  EXPECT_LE(r.worst_par, 4);
 }
 
 // Near a lune's cusp (t -> 1 and its mirror t -> 0) the sweep area flattens (f' -> 0) and
@@ -387,8 +388,9 @@ TEST(Maps, LowerBandInversionTakesAboutTwoStepsOnAverage) {
 TEST(Maps, LuneInversionsNearTheCuspAreShort) {
   std::vector<double> ts;
   for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {1 - e, e});
-  const LuneSteps r = lune_inversion_steps({0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
-                                           {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}, ts);
+  const InversionSteps r =
+      lune_inversion_steps({0.00465, 0.05, 0.3, 0.62, 0.86, 1.08, 1.23, 1.35, 1.5},
+                           {-0.999, -0.95, -0.8, -0.5, -0.2, -0.01}, ts);
   std::printf("steps near the cusp: parallel max %d (mean %.2f), radial max %d\n", r.worst_par,
               r.mean_par, r.worst_rad);
   EXPECT_LE(r.worst_par, 12);
@@ -403,7 +405,7 @@ TEST(Maps, LuneInversionsNearTheCuspAreShort) {
 TEST(Maps, LuneInversionsNextToTheHorizontalRayAreShort) {
   std::vector<double> ts;
   for (double e = 0x1p-53; e < 1e-2; e *= 3.1) ts.insert(ts.end(), {0.5 + e, 0.5 - e / 2});
-  const LuneSteps r =
+  const InversionSteps r =
       lune_inversion_steps({0.00465, 0.05, 0.3, 0.62, 0.86, 0.94, 1.08, 1.23, 1.35, 1.5},
                            {-0.999, -0.95, -0.877, -0.8, -0.5, -0.2, -0.01}, ts);
   std::printf("steps next to the horizontal ray: parallel max %d, radial max %d\n", r.worst_par,

@@ -274,7 +274,6 @@ NUSSELT_HOST_DEVICE inline CuspSector lune_sector_to_cusp(const CapGeometry& g, 
 // of line, as the parallel map's.
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline LuneRay
 radial_lune_ray_before_cusp(const CapGeometry& g, double u_comp, double guess, int* it) {
-  const double phi_l = g.lune_rays_from_top ? kHalfPi - g.phi_l_top : g.phi_l;
   const Solve r = solve_increasing_curved(
       [&g](double delta, double* d, double* dd, double* ddd) {
         const CuspSector cs = lune_sector_to_cusp(g, delta);
@@ -283,7 +282,7 @@ radial_lune_ray_before_cusp(const CapGeometry& g, double u_comp, double guess, i
         *dd = -*dd;
         return cs.area;
       },
-      u_comp * g.half_lune, 0.0, phi_l, guess, 0.0, g.half_lune);
+      u_comp * g.half_lune, 0.0, g.phi_l, guess, 0.0, g.half_lune); // phi_l either naming
   *it = r.iterations;
   return lune_sector_to_cusp(g, r.x).ray;
 }
