@@ -117,6 +117,19 @@ void expect_map_set_up_matches(const ProjectedCap<T>& any, const ProjectedCap<T>
     EXPECT_EQ(a.lune_rays_from_top, c.lune_rays_from_top);
     EXPECT_EQ(c.radial_left_out, false);
   }
+  // complete_for(m): the set-up for m, field for field, where m samples it with the radial map
+  // (a renderer's cap built for its weight alone); otherwise nothing changes
+  for (Map m : kMaps) {
+    ProjectedCap<T> done = one;
+    done.complete_for(m);
+    const CapGeometry& d = done.geometry();
+    const bool completes = o.radial_left_out && one.sampling_map(m) == Map::radial;
+    EXPECT_EQ(std::memcmp(&d, completes ? &a : &o, offsetof(CapGeometry, lune_rays_from_top)), 0)
+        << "completed for " << map_name(m);
+    EXPECT_EQ(d.lune_rays_from_top, (completes ? a : o).lune_rays_from_top);
+    EXPECT_EQ(d.radial_left_out, o.radial_left_out && !completes);
+    EXPECT_EQ(d.config, o.config);
+  }
   nusselt::Pcg32 rng(11);
   for (int k = 0; k < 24; ++k) {
     const Vec2<T> u{T(rng.next_double()), T(k % 3 == 0 ? 0.5 : rng.next_double())};

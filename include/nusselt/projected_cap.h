@@ -149,6 +149,18 @@ public:
     return nusselt::sampling_map(map, geo_.config);
   }
 
+  // Completes a cap set up for another map so that `map` samples it from fields of its own:
+  // a set-up for Map::parallel or Map::cone leaves out the radial map's (two arctangents of
+  // an ellipse+lune, one of a lune's), which the radial map otherwise computes at each call.
+  // Afterwards the cap is, field for field, the one set up for `map`. For a renderer that
+  // sets up every light for its weight (F) and samples only the one it picks.
+  NUSSELT_HOST_DEVICE void complete_for(Map map) {
+    const bool partial =
+        geo_.config == Configuration::ellipse_lune || geo_.config == Configuration::lune;
+    if (partial && geo_.radial_left_out && sampling_map(map) == Map::radial)
+      detail::set_radial_fields(geo_);
+  }
+
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with
   // pdf 0 (world +z when the normal itself was invalid: not finite or of zero length). Projected
   // maps: pdf = cos(theta) / F, so Le f cos / pdf = Le f F.

@@ -3,7 +3,9 @@
 // pixel-class and configuration passes. Expected values come from numerical integrals
 // written here, not from the core.
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -215,7 +217,9 @@ TEST(LightSelection, IrradianceSelectionIsNoiseFree) {
 // projected maps leave its set-up deferred until it is sampled or asked a pdf (complete()),
 // the cone never builds one. The weight matches the quadrature of F (exact here: the
 // integrand is linear in cos and trigonometric of degree 1) and the completed cap's F; a
-// cap crossing the horizon is built at once, and nothing is deferred without a weight.
+// cap crossing the horizon is built at once (for the parallel map: complete() adds the radial
+// map's own fields to the one that is sampled, bit for bit the set-up without a weight), and
+// nothing is deferred without a weight.
 TEST(LightSelection, FullyVisibleWeightNeedsNoCap) {
   const V above{1.6, 1.0, 1.2}, across{2.4, -0.5, 0.3};
   const auto scene = nr::load_scene_string(
@@ -250,11 +254,33 @@ TEST(LightSelection, FullyVisibleWeightNeedsNoCap) {
     const auto partial = nr::make_sphere_light(*scene, scene->emitters[1], m);
     nr::LightSetup t;
     partial->prepare(sp, true, &t);
-    EXPECT_FALSE(t.deferred);
     EXPECT_TRUE(t.usable);
     EXPECT_NE(t.configuration, int(nusselt::Configuration::ellipse));
     const double Fp = sphere_F(across, 0.5, p);
     EXPECT_NEAR(t.weight, 3 * Fp, 1e-4 * 3 * Fp);
+    // built at once for its F, without the radial map's own fields: they wait for complete()
+    const bool radial =
+        nusselt::sampling_map(m, nusselt::Configuration(t.configuration)) == Map::radial;
+    EXPECT_EQ(t.deferred, radial);
+    EXPECT_EQ(t.cap_for_weight, radial);
+    partial->complete(sp, &t);
+    EXPECT_FALSE(t.deferred);
+    EXPECT_FALSE(t.cap_for_weight);
+    nr::LightSetup u;
+    partial->prepare(sp, false, &u);
+    EXPECT_FALSE(u.deferred);
+    if (m != Map::cone) { // then completed, the set-up without a weight, field for field
+      const nusselt::CapGeometry &gt = t.cap.geometry(), &gu = u.cap.geometry();
+      EXPECT_EQ(std::memcmp(&gt, &gu, offsetof(nusselt::CapGeometry, lune_rays_from_top)), 0);
+      EXPECT_EQ(gt.radial_left_out, gu.radial_left_out);
+    }
+    nr::LightSample lt, lu;
+    ASSERT_TRUE(partial->sample(sp, t, {0.3, 0.7}, &lt));
+    ASSERT_TRUE(partial->sample(sp, u, {0.3, 0.7}, &lu));
+    EXPECT_EQ(lt.w.x, lu.w.x);
+    EXPECT_EQ(lt.w.y, lu.w.y);
+    EXPECT_EQ(lt.w.z, lu.w.z);
+    EXPECT_EQ(lt.pdf, lu.pdf);
   }
 }
 

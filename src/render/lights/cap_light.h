@@ -10,20 +10,34 @@ class CapLight : public Light {
 public:
   void complete(const ShadingPoint& sp, LightSetup* s) const final {
     if (!s->deferred) return;
-    build(sp, s);
-    s->deferred = false;
+    if (s->cap_for_weight)
+      s->cap.complete_for(map_); // the same cap as build()'s, field for field
+    else
+      build(sp, s);
+    s->deferred = false, s->cap_for_weight = false;
     s->usable = !s->cap.empty();
   }
 
 protected:
   CapLight(Map map, Rgb Le) : map_(map), Le_(Le) {}
 
-  // The light's projected cap seen from sp, set up for the map in use (Map::cone: the
-  // geometry without the radial map's own fields, for F).
-  virtual ProjectedCap<double> make_cap(const ShadingPoint& sp) const = 0;
-  // Builds it in s (in place: LightSetup::build_cap).
+  // The light's projected cap seen from sp, set up for `map` (Map::cone: the geometry
+  // without the radial map's own fields, for F).
+  virtual ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const = 0;
+  // Builds it in s for the map in use (in place: LightSetup::build_cap).
   void build(const ShadingPoint& sp, LightSetup* s) const {
-    s->build_cap([&] { return make_cap(sp); });
+    s->build_cap([&] { return make_cap(sp, map_); });
+  }
+  // The cap of a projected map's set-up; with a weight, set up for the parallel map, which
+  // leaves out the radial map's own fields (an ellipse+lune's two arctangents and sector
+  // area, ~200 instructions): irradiance selection weighs every light and samples one, and
+  // complete() adds them to the one it samples or asks a pdf. Only partial caps have them.
+  void build_projected(const ShadingPoint& sp, bool need_weight, LightSetup* s) const {
+    if (!need_weight) return build(sp, s);
+    s->build_cap([&] { return make_cap(sp, Map::parallel); });
+    s->cap_for_weight =
+        s->cap.geometry().radial_left_out && s->cap.sampling_map(map_) == Map::radial;
+    s->deferred = s->cap_for_weight;
   }
 
   // Irradiance selection asks every light for its weight mean(Le) F at every shading point
@@ -68,7 +82,7 @@ protected:
     }
     s->cone = false;
     if (need_weight && weigh_fully_visible(sin_alpha, sb, s)) return;
-    build(sp, s);
+    build_projected(sp, need_weight, s);
     finish_projected(need_weight, s);
   }
   // A set-up whose cap is already built (and sampled with the map in use).

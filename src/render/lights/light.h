@@ -50,9 +50,12 @@ struct LightSetup {
   int configuration = -1; // nusselt::Configuration of a sphere/sun set-up, else -1
   bool cone = false;      // uses `cone` (else `cap`)
   bool inside = false;    // o inside a sphere light
-  // The weight is known but `cap` is not built yet (a fully visible cap under irradiance
-  // selection): Light::complete() builds it before the set-up is sampled or asked a pdf.
+  // The weight is known but the set-up is not finished: `cap` is not built yet (a fully
+  // visible cap under irradiance selection), or (cap_for_weight) built for its F without the
+  // sampling map's own fields. Light::complete() finishes it before it is sampled or asked a
+  // pdf.
   bool deferred = false;
+  bool cap_for_weight = false;
   ConeSetup cone_setup;
   ProjectedCap<double> cap;
   // Builds the cap in place from make() (a prvalue ProjectedCap): initialising from a prvalue
@@ -68,7 +71,7 @@ struct LightSetup {
   // Starts a set-up: clears the flags (the cap and cone are written where they are used).
   void begin() {
     ready = true, usable = false, weight = 0, configuration = -1, cone = false, inside = false;
-    deferred = false;
+    deferred = false, cap_for_weight = false;
   }
   // Set by the integrator's cache: the normal the set-up was built for.
   bool built = false;

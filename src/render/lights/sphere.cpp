@@ -19,7 +19,7 @@ public:
     if (map_ != Map::cone) {
       if (need_weight && weigh_from_outside(sp, s)) return;
       // the core's own set-up, which finds inside or outside itself (inside: the hemisphere)
-      build(sp, s);
+      build_projected(sp, need_weight, s);
       s->inside = s->cap.configuration() == Configuration::inside;
       if (faces(s->inside))
         finish_projected(need_weight, s);
@@ -65,9 +65,9 @@ public:
   }
 
 private:
-  ProjectedCap<double> make_cap(const ShadingPoint& sp) const override {
+  ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const override {
     return ProjectedCap<double>::sphere(to_core(shape_.center), shape_.radius, to_core(sp.o),
-                                        to_core(sp.n), map_);
+                                        to_core(sp.n), map);
   }
 
   // The irradiance weight of a fully visible sphere seen from outside, before any cap.

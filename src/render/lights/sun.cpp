@@ -44,8 +44,8 @@ public:
   bool normal_only() const override { return true; }
 
 private:
-  ProjectedCap<double> make_cap(const ShadingPoint& sp) const override {
-    return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map_);
+  ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const override {
+    return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map);
   }
 
   V3 to_light_;
