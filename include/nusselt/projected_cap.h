@@ -287,24 +287,40 @@ private:
   }
 
   // A distant light in unit direction u, angular radius a in (0, pi/2].
-  NUSSELT_HOST_DEVICE void set_distant(Vec3<double> u, double a, Map map) {
+  NUSSELT_HOST_DEVICE void set_distant(const Vec3<double>& u, double a, Map map) {
     const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
     set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, map);
   }
 
-  // Sphere of radius r at offset v = c - p (finite inputs, r > 0).
-  NUSSELT_HOST_DEVICE void set_sphere(Vec3<double> v, Vec3<double> cd, Vec3<double> pd, double r,
-                                      Map map) {
-    double d2 = dot(v, v), rs = r;
-    if (!detail::comfortable_length2(d2)) {
-      // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
-      // (d - r)(d + r) underflows for d ~ 1e-200). Halved only if c - p overflows (halving
-      // loses the bits of denormals).
-      if (!is_finite(v)) v = 0.5 * cd - 0.5 * pd, rs = 0.5 * r;
-      const double m = detail::max_of(::fabs(v.x), detail::max_of(::fabs(v.y), ::fabs(v.z)));
-      if (m > 0) v = Vec3<double>{v.x / m, v.y / m, v.z / m}, rs /= m;
-      d2 = dot(v, v); // in [1, 3] unless m = 0
-    }
+  // Sphere of radius r at offset v = c - p (finite inputs, r > 0). The set-ups take their
+  // vectors by reference and copy none on the common path: GCC passes and copies a Vec3<double>
+  // by value through memory in 16-byte loads, which the processor cannot forward from the
+  // 8-byte stores that have just written it; each such load waits for those stores to retire
+  // (docs/performance.md, round 13: 17 ns of a 58 ns set-up and sample).
+  NUSSELT_HOST_DEVICE void set_sphere(const Vec3<double>& v, const Vec3<double>& cd,
+                                      const Vec3<double>& pd, double r, Map map) {
+    const double d2 = dot(v, v);
+    if (detail::comfortable_length2(d2))
+      set_sphere_at(v, d2, r, map);
+    else
+      set_sphere_scaled(v, cd, pd, r, map);
+  }
+
+  // In units of m = max |c - p|: d^2 - r^2 can neither over- nor underflow (unscaled,
+  // (d - r)(d + r) underflows for d ~ 1e-200). Halved only if c - p overflows (halving
+  // loses the bits of denormals).
+  NUSSELT_HOST_DEVICE NUSSELT_COLD void set_sphere_scaled(Vec3<double> v, const Vec3<double>& cd,
+                                                          const Vec3<double>& pd, double r,
+                                                          Map map) {
+    if (!is_finite(v)) v = 0.5 * cd - 0.5 * pd, r = 0.5 * r;
+    const double m = detail::max_of(::fabs(v.x), detail::max_of(::fabs(v.y), ::fabs(v.z)));
+    if (m > 0) v = Vec3<double>{v.x / m, v.y / m, v.z / m}, r /= m;
+    set_sphere_at(v, dot(v, v), r, map); // d^2 in [1, 3] unless m = 0
+  }
+
+  // d2 = |v|^2, neither under- nor overflowing with d^2 - r^2.
+  NUSSELT_HOST_DEVICE NUSSELT_INLINE void set_sphere_at(const Vec3<double>& v, double d2, double rs,
+                                                        Map map) {
     const double d = ::sqrt(d2);
     if (!(d > rs)) {
       detail::set_up_inside(geo_);
@@ -324,7 +340,7 @@ private:
   // v unscaled lets the dot products start before 1 / |v| is known; ca2 = cos^2(alpha), known
   // before the square root that gives ca (the unit-circle corrections below are computed
   // beside the square roots, not after them: they are on the path to every sample).
-  NUSSELT_HOST_DEVICE void set_direction(Vec3<double> v, double inv, double sa, double ca,
+  NUSSELT_HOST_DEVICE void set_direction(const Vec3<double>& v, double inv, double sa, double ca,
                                          double ca2, Map map) {
     // cos(beta) |v| is the length of the tangential part of v, |v x n|, and x its direction,
     // n x (v x n) (subtracting (v.n) n from v would leave rounding noise along n; n x m is
