@@ -94,11 +94,17 @@ public:
     return c;
   }
 
+  // Vectors are taken by reference here and below: passed by value, GCC moves them through
+  // memory in pieces of another size than the stores that wrote them (a float triple packed
+  // into registers, a double triple copied in 16-byte halves), which the processor cannot
+  // forward; where the set-up was not inlined, that alone cost 26 ns of a 68 ns set-up and
+  // sample (docs/performance.md, round 13).
+
   // A sphere light (centre, radius) seen from point p with unit normal n. A point inside
   // or on the sphere gets Configuration::inside: cosine-weighted hemisphere sampling.
   // Built from the vectors: sin(alpha) = r/d, cos(alpha) = sqrt((d - r)(d + r))/d, no angle.
-  NUSSELT_HOST_DEVICE static ProjectedCap sphere(Vec3<T> center, T radius, Vec3<T> p, Vec3<T> n,
-                                                 Map map = Map::radial) {
+  NUSSELT_HOST_DEVICE static ProjectedCap sphere(const Vec3<T>& center, T radius, const Vec3<T>& p,
+                                                 const Vec3<T>& n, Map map = Map::radial) {
     ProjectedCap c(Unset{}); // one object, returned on every path (no copy of the geometry)
     const Vec3<double> nd = vec_cast<double>(n), cd = vec_cast<double>(center);
     const Vec3<double> pd = vec_cast<double>(p), v = cd - pd;
@@ -117,8 +123,8 @@ public:
   }
 
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
-  NUSSELT_HOST_DEVICE static ProjectedCap distant(Vec3<T> dir, T angular_radius, Vec3<T> n,
-                                                  Map map = Map::radial) {
+  NUSSELT_HOST_DEVICE static ProjectedCap distant(const Vec3<T>& dir, T angular_radius,
+                                                  const Vec3<T>& n, Map map = Map::radial) {
     ProjectedCap c(Unset{});
     const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
     const double a = double(angular_radius);
@@ -187,10 +193,10 @@ public:
 
   // Solid-angle pdf of world direction w (unit) under the given strategy: 0 outside the
   // cap, and for the projected maps also 0 below the horizon.
-  NUSSELT_HOST_DEVICE T pdf(Map map, Vec3<T> w) const {
+  NUSSELT_HOST_DEVICE T pdf(Map map, const Vec3<T>& w) const {
     return pdf_local(map, frame_.to_local(vec_cast<double>(w)));
   }
-  NUSSELT_HOST_DEVICE T pdf_local(Map map, Vec3<double> w) const {
+  NUSSELT_HOST_DEVICE T pdf_local(Map map, const Vec3<double>& w) const {
     if (empty() || !in_cap(w)) return T(0);
     if (map == Map::cone) return T(uniform_cone_pdf(geo_.one_minus_cos_alpha));
     return w.z > 0 ? T(w.z / geo_.projected_solid_angle) : T(0);
@@ -198,15 +204,15 @@ public:
 
   // Inverse of sample(): world direction inside the visible cap -> u. Outside it, the
   // result is clamped to [0,1]^2 and meaningless (check pdf() first).
-  NUSSELT_HOST_DEVICE Vec2<T> invert(Map map, Vec3<T> w) const {
+  NUSSELT_HOST_DEVICE Vec2<T> invert(Map map, const Vec3<T>& w) const {
     return invert_local(map, frame_.to_local(vec_cast<double>(w)));
   }
-  NUSSELT_HOST_DEVICE Vec2<T> invert_local(Map map, Vec3<double> w) const {
+  NUSSELT_HOST_DEVICE Vec2<T> invert_local(Map map, const Vec3<double>& local) const {
     if (empty()) return {T(0.5), T(0.5)};
     // A direction rounded to T is off the unit sphere by up to an ulp of T; the plane
     // point takes y and the height z from it, so near a cusp or the horizon that ulp would
     // move x by many ulps. Back onto the sphere first, in double.
-    w = detail::normalized(w);
+    const Vec3<double> w = detail::normalized(local);
     Vec2<double> u;
     if (map == Map::cone) {
       u = invert_uniform_cone_sample(local_to_cone(w), geo_.one_minus_cos_alpha);
@@ -222,7 +228,7 @@ public:
   // Is local direction w inside the cap (ignoring the horizon)? 1 - w.c <= 1 - cos(alpha),
   // as the chord |w - c| <= 2 sin(alpha/2), with a slack of 8 ulps of T (absolute): a
   // direction on the rim, rounded to T or rotated to world space, still counts as inside.
-  NUSSELT_HOST_DEVICE bool in_cap(Vec3<double> w) const {
+  NUSSELT_HOST_DEVICE bool in_cap(const Vec3<double>& w) const {
     if (geo_.config == Configuration::inside) return true;
     const Vec3<double> d = w - Vec3<double>{geo_.cos_beta, 0, geo_.sin_beta};
     const double ulp = sizeof(T) == 4 ? 1.1920928955078125e-07 : 2.220446049250313e-16;
