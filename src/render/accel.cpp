@@ -99,7 +99,7 @@ RTCRay make_ray(V3 o, V3 d, double tmax) {
 
 } // namespace
 
-double sphere_distance(V3 c, double r, V3 o, V3 d) {
+double sphere_distance(const V3& c, double r, const V3& o, const V3& d) {
   double t0, t1;
   if (sphere_roots(c, r, o, d, &t0, &t1)) return t0 > 0 ? t0 : t1;
   return dot(c - o, d);
@@ -161,7 +161,7 @@ void Scene::build_accel() {
     throw SceneError("Embree failed to build the scene");
 }
 
-bool intersect(const Scene& s, V3 o, V3 d, Hit* hit) {
+bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -204,7 +204,7 @@ bool intersect(const Scene& s, V3 o, V3 d, Hit* hit) {
   return true;
 }
 
-bool occluded(const Scene& s, V3 o, V3 d, double tmax) {
+bool occluded(const Scene& s, const V3& o, const V3& d, double tmax) {
   if (!(tmax > 0)) return false;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

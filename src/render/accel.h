@@ -13,11 +13,11 @@ struct Hit {
   int prim = 0;
 };
 
-bool intersect(const Scene& s, V3 o, V3 d, Hit* hit);
-bool occluded(const Scene& s, V3 o, V3 d, double tmax);
+bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit);
+bool occluded(const Scene& s, const V3& o, const V3& d, double tmax);
 
 // Distance along unit d from o to the sphere (nearest root > 0); the closest-approach
 // distance when d grazes the rim in rounding.
-double sphere_distance(V3 c, double r, V3 o, V3 d);
+double sphere_distance(const V3& c, double r, const V3& o, const V3& d);
 
 } // namespace nusselt::render

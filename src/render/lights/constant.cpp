@@ -27,10 +27,10 @@ public:
     *out = ls;
     return true;
   }
-  double pdf(const ShadingPoint& sp, const LightSetup&, V3 w, const Hit*) const override {
+  double pdf(const ShadingPoint& sp, const LightSetup&, const V3& w, const Hit*) const override {
     return std::max(0.0, dot(w, sp.n)) * kInvPi;
   }
-  Rgb radiance_escaped(V3) const override { return Le_; }
+  Rgb radiance_escaped(const V3&) const override { return Le_; }
   double power() const override { return mean(Le_) * kPi * 4 * kPi * radius_ * radius_; }
   bool is_infinite() const override { return true; }
   bool normal_only() const override { return true; }

@@ -25,6 +25,9 @@ struct ShadingPoint {
   int shape = -1; // the shape shaded (a convex light does not light itself)
 };
 
+// The hot lights (sphere, sun) write every field of *out in place: a finished local copied
+// out moved in 16-byte halves that the processor cannot forward from the 8-byte stores that
+// had just written it (docs/renderer.md, round 13).
 struct LightSample {
   V3 w;   // unit direction from o towards the light
   Rgb Le; // radiance arriving along -w (delta lights: irradiance-like, see delta)
@@ -90,11 +93,12 @@ public:
   virtual bool sample(const ShadingPoint& sp, const LightSetup& s, Vec2<double> u,
                       LightSample* out) const = 0;
   // Solid-angle pdf of sample() producing w; `hit` is where w meets an area light.
-  virtual double pdf(const ShadingPoint& sp, const LightSetup& s, V3 w, const Hit* hit) const = 0;
+  virtual double pdf(const ShadingPoint& sp, const LightSetup& s, const V3& w,
+                     const Hit* hit) const = 0;
   // Radiance seen along a ray: at a hit on this light's shape, towards -w ...
-  virtual Rgb radiance_at(const Hit&, V3) const { return Rgb(0); }
+  virtual Rgb radiance_at(const Hit&, const V3&) const { return Rgb(0); }
   // ... or escaping the scene along w (the environment, sun disks).
-  virtual Rgb radiance_escaped(V3) const { return Rgb(0); }
+  virtual Rgb radiance_escaped(const V3&) const { return Rgb(0); }
   // Emitted power (for power selection), in mean-RGB units.
   virtual double power() const = 0;
   virtual bool is_delta() const { return false; }

@@ -78,13 +78,15 @@ public:
     return true;
   }
 
-  double pdf(const ShadingPoint&, const LightSetup& s, V3 w, const Hit* hit) const override {
+  double pdf(const ShadingPoint&, const LightSetup& s, const V3& w, const Hit* hit) const override {
     if (!hit || !s.usable) return 0;
     const double cl = std::abs(dot(w, hit->n));
     return cl > 0 ? hit->t * hit->t / (cl * shape_.area) : 0;
   }
 
-  Rgb radiance_at(const Hit& h, V3 w) const override { return dot(w, h.n) < 0 ? Le_ : Rgb(0); }
+  Rgb radiance_at(const Hit& h, const V3& w) const override {
+    return dot(w, h.n) < 0 ? Le_ : Rgb(0);
+  }
 
   double power() const override { return mean(Le_) * kPi * shape_.area; }
 

@@ -26,7 +26,9 @@ public:
     *out = ls;
     return true;
   }
-  double pdf(const ShadingPoint&, const LightSetup&, V3, const Hit*) const override { return 0; }
+  double pdf(const ShadingPoint&, const LightSetup&, const V3&, const Hit*) const override {
+    return 0;
+  }
   double power() const override { return mean(I_) * 4 * kPi; }
   bool is_delta() const override { return true; }
 

@@ -46,19 +46,20 @@ public:
 
   bool sample(const ShadingPoint& sp, const LightSetup& s, Vec2<double> u,
               LightSample* out) const override {
-    LightSample ls;
-    if (!sample_direction(s, u, &ls.w, &ls.pdf)) return false;
-    ls.dist = sphere_distance(shape_.center, shape_.radius, sp.o, ls.w);
-    ls.Le = Le_;
-    *out = ls;
+    // every field of *out in place (LightSample)
+    if (!sample_direction(s, u, &out->w, &out->pdf)) return false;
+    out->dist = sphere_distance(shape_.center, shape_.radius, sp.o, out->w);
+    out->Le = Le_, out->delta = false;
     return true;
   }
 
-  double pdf(const ShadingPoint&, const LightSetup& s, V3 w, const Hit*) const override {
+  double pdf(const ShadingPoint&, const LightSetup& s, const V3& w, const Hit*) const override {
     return direction_pdf(s, w);
   }
 
-  Rgb radiance_at(const Hit& h, V3 w) const override { return dot(w, h.n) < 0 ? Le_ : Rgb(0); }
+  Rgb radiance_at(const Hit& h, const V3& w) const override {
+    return dot(w, h.n) < 0 ? Le_ : Rgb(0);
+  }
 
   double power() const override {
     return mean(Le_) * kPi * 4 * kPi * shape_.radius * shape_.radius;

@@ -1,6 +1,7 @@
 // Directional emitters: a sun disk of angular radius alpha (sampled by projected solid
 // angle, sharing the cap code with sphere lights) or, without an angle, a delta light.
 #include <cmath>
+#include <limits>
 
 #include "cap_light.h"
 
@@ -22,19 +23,18 @@ public:
 
   bool sample(const ShadingPoint&, const LightSetup& s, Vec2<double> u,
               LightSample* out) const override {
-    LightSample ls;
-    if (!sample_direction(s, u, &ls.w, &ls.pdf)) return false;
-    ls.Le = Le_;
-    *out = ls;
+    // every field of *out in place (LightSample)
+    if (!sample_direction(s, u, &out->w, &out->pdf)) return false;
+    out->Le = Le_, out->dist = std::numeric_limits<double>::infinity(), out->delta = false;
     return true;
   }
 
-  double pdf(const ShadingPoint&, const LightSetup& s, V3 w, const Hit*) const override {
+  double pdf(const ShadingPoint&, const LightSetup& s, const V3& w, const Hit*) const override {
     return direction_pdf(s, w);
   }
 
   // The same chord test as the cone pdf: a direction on the rim is in the disk for both.
-  Rgb radiance_escaped(V3 w) const override {
+  Rgb radiance_escaped(const V3& w) const override {
     const V3 d = w - to_light_;
     return dot(d, d) <= 2 * one_minus_cos_ ? Le_ : Rgb(0);
   }
@@ -74,7 +74,9 @@ public:
     *out = ls;
     return true;
   }
-  double pdf(const ShadingPoint&, const LightSetup&, V3, const Hit*) const override { return 0; }
+  double pdf(const ShadingPoint&, const LightSetup&, const V3&, const Hit*) const override {
+    return 0;
+  }
   double power() const override { return mean(E_) * kPi * radius_ * radius_; }
   bool is_delta() const override { return true; }
   bool is_infinite() const override { return true; }
