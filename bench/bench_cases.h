@@ -125,14 +125,17 @@ struct Scene {
 };
 
 // One configuration, in the API type: a sphere light (centre, radius) or a sun (unit
-// direction, angular radius). omc = 1 - cos(alpha) of a sun, a light constant that a
-// renderer's cone sampler precomputes once per light (a sphere's depends on distance).
+// direction, angular radius). Of a sun, the light constants a renderer computes once per
+// light: omc = 1 - cos(alpha) for its cone sampler, and for the projected set-up the angle
+// with its sine and cosine (AngularRadius; a sphere's depend on the distance). Before round
+// 13 the projected set-up of a sun took the angle and evaluated its sine and cosine.
 template <class T>
 struct Light {
   Vec3<T> pos;
   T radius;
   T sun_omc;
   bool sun;
+  AngularRadius sun_radius{0};
 };
 
 template <class T>
@@ -143,7 +146,9 @@ Light<T> make_light(const Angles& a, Pcg32& rng) {
   const double phi = kTwoPi * rng.next_double();
   const Vec3<double> c = (std::cos(a.beta) * std::cos(phi)) * t1 +
                          (std::cos(a.beta) * std::sin(phi)) * t2 + std::sin(a.beta) * n;
-  if (a.sun) return {vec_cast<T>(c), T(a.alpha), T(detail::one_minus_cos(a.alpha)), true};
+  if (a.sun)
+    return {vec_cast<T>(c), T(a.alpha), T(detail::one_minus_cos(a.alpha)), true,
+            AngularRadius(double(T(a.alpha)))};
   const double r = 0.5 + rng.next_double(); // radius in [0.5, 1.5): scale must not matter
   const double d = r / std::sin(a.alpha);
   return {vec_cast<T>(sc.p + d * c), T(r), T(0), false};
@@ -234,7 +239,7 @@ inline DirectionSample<T> cone_sample(const ConeSetup<T>& c, Vec2<T> u) {
 // default, sets up for any map.
 template <class T>
 inline ProjectedCap<T> cap_setup(const Light<T>& l, const Scene<T>& sc, Map map = Map::radial) {
-  return l.sun ? ProjectedCap<T>::distant(l.pos, l.radius, sc.n, map)
+  return l.sun ? ProjectedCap<T>::distant(l.pos, l.sun_radius, sc.n, map)
                : ProjectedCap<T>::sphere(l.pos, l.radius, sc.p, sc.n, map);
 }
 

@@ -178,8 +178,48 @@ TYPED_TEST_P(WorldTyped, SetUpForOneMapSamplesAsTheSetUpForAny) {
   EXPECT_GT(partial, 150); // ellipse+lune and lune cases were among them
 }
 
+// A sun's set-up from its light constant (AngularRadius: the angle with its sine and cosine,
+// computed once) is the set-up from the angle, bit for bit: geometry, frame, status and
+// samples, for sun-sized, small-angle-branch, large and hemispherical radii, at and below
+// the horizon, and for the radii and directions the set-up refuses.
+template <class T>
+void expect_light_constant_set_up_matches(const Vec3<T>& dir, double alpha, const Vec3<T>& n) {
+  for (Map m : kMaps) {
+    const ProjectedCap<T> a = ProjectedCap<T>::distant(dir, T(alpha), n, m);
+    const ProjectedCap<T> b = ProjectedCap<T>::distant(dir, AngularRadius(double(T(alpha))), n, m);
+    ASSERT_EQ(a.status(), b.status()) << alpha;
+    ASSERT_EQ(std::memcmp(&a.geometry(), &b.geometry(), offsetof(CapGeometry, lune_rays_from_top)),
+              0)
+        << alpha << " " << map_name(m);
+    ASSERT_EQ(a.configuration(), b.configuration());
+    ASSERT_TRUE(same_bits(a.frame(), b.frame()));
+    const Vec2<T> u{T(0.3), T(0.8)};
+    ASSERT_TRUE(same_bits(a.sample(m, u).direction, b.sample(m, u).direction));
+    ASSERT_TRUE(same_bits(a.sample(m, u).pdf, b.sample(m, u).pdf));
+  }
+}
+
+TYPED_TEST_P(WorldTyped, DistantLightFromItsConstantMatchesTheAngle) {
+  using T = TypeParam;
+  nusselt::Pcg32 rng(47);
+  const double nan = std::nan("");
+  for (double alpha : {0.00465, 0.0625, 0.0626, 0.3, 1.0, 1.5707, kHalfPi, 0.0, -0.1, 2.0, nan}) {
+    for (double f : {-1.2, -0.5, 0.0, 0.5, 1.0, 3.0}) {
+      const double beta = std::max(-kHalfPi, std::min(kHalfPi, f * (alpha > 0 ? alpha : 0.1)));
+      const V n = random_unit(rng), t1 = detail::any_orthonormal(n);
+      const V dir = std::cos(beta) * t1 + std::sin(beta) * n;
+      expect_light_constant_set_up_matches(vec_cast<T>(2.5 * dir), alpha, vec_cast<T>(n));
+    }
+  }
+  expect_light_constant_set_up_matches(Vec3<T>{0, 0, 0}, 0.1, Vec3<T>{0, 0, 1});
+  expect_light_constant_set_up_matches(Vec3<T>{0, 0, 1}, 0.1, Vec3<T>{0, 0, 0});
+  EXPECT_EQ(AngularRadius(nan).sin, 0.0);
+  EXPECT_EQ(AngularRadius(-1.0).cos, 0.0);
+}
+
 REGISTER_TYPED_TEST_SUITE_P(WorldTyped, SampledDirectionsHitTheSphereAboveTheHorizon,
-                            DistantLightMatchesLocal, SetUpForOneMapSamplesAsTheSetUpForAny);
+                            DistantLightMatchesLocal, SetUpForOneMapSamplesAsTheSetUpForAny,
+                            DistantLightFromItsConstantMatchesTheAngle);
 using Types = ::testing::Types<float, double>;
 INSTANTIATE_TYPED_TEST_SUITE_P(FloatDouble, WorldTyped, Types);
 

@@ -68,6 +68,20 @@ NUSSELT_HOST_DEVICE inline Vec3<double> any_orthonormal(Vec3<double> n) {
 }
 } // namespace detail
 
+// A distant light's angular radius alpha with its sine and cosine: a light constant,
+// computed once per light (as a renderer's cone sampler keeps 1 - cos(alpha)), so that
+// ProjectedCap::distant evaluates no function of alpha per set-up. The same values as the
+// set-up from the angle computes, so both give the same cap bit for bit; outside
+// (0, pi/2] (where that set-up refuses alpha) sin and cos are 0.
+struct AngularRadius {
+  double alpha, sin, cos;
+  NUSSELT_HOST_DEVICE explicit AngularRadius(double a) : alpha(a), sin(0), cos(0) {
+    if (!(a > 0 && a <= kHalfPi)) return;
+    const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
+    sin = sc.sin, cos = sc.cos;
+  }
+};
+
 // T is the API type (float or double). All set-up and sampling arithmetic is done in
 // double (elementary functions within 2.5 ulp of double, detail/fast_math.h) and rounded
 // once at the end, so float results are the double ones rounded (docs/numerics.md).
@@ -125,16 +139,21 @@ public:
   // A distant light of angular radius alpha in (0, pi/2] in direction dir (need not be unit).
   NUSSELT_HOST_DEVICE static ProjectedCap distant(const Vec3<T>& dir, T angular_radius,
                                                   const Vec3<T>& n, Map map = Map::radial) {
+    return distant(dir, AngularRadius(double(angular_radius)), n, map);
+  }
+  // The same from the light's constant AngularRadius (no sine or cosine per set-up).
+  NUSSELT_HOST_DEVICE static ProjectedCap distant(const Vec3<T>& dir, const AngularRadius& radius,
+                                                  const Vec3<T>& n, Map map = Map::radial) {
     ProjectedCap c(Unset{});
     const Vec3<double> nd = vec_cast<double>(n), dd = vec_cast<double>(dir);
-    const double a = double(angular_radius);
+    const double a = radius.alpha;
     // as for the sphere: squared lengths in range mean finite, non-degenerate vectors
     if (detail::comfortable_length2(dot(nd, nd)) && detail::comfortable_length2(dot(dd, dd)) &&
         a > 0 && a <= kHalfPi) {
       c.frame_.z = detail::normalized(nd);
-      c.set_distant(detail::normalized(dd), a, map);
+      c.set_distant(detail::normalized(dd), radius, map);
     } else {
-      c.set_distant_checked(nd, dd, a, map);
+      c.set_distant_checked(nd, dd, radius, map);
     }
     return c;
   }
@@ -275,7 +294,8 @@ private:
   }
 
   NUSSELT_HOST_DEVICE NUSSELT_COLD void set_distant_checked(Vec3<double> nd, Vec3<double> dd,
-                                                            double a, Map map) {
+                                                            const AngularRadius& radius, Map map) {
+    const double a = radius.alpha;
     frame_ = Frame{}; // kept as it is where the normal is refused
     const bool normal_ok = set_normal(nd);
     const Vec3<double> ud = detail::normalized(dd);
@@ -288,14 +308,14 @@ private:
     } else if (!(dot(ud, ud) > 0.25)) {
       fail(Status::degenerate_direction);
     } else if (normal_ok) {
-      set_distant(ud, a, map);
+      set_distant(ud, radius, map);
     }
   }
 
-  // A distant light in unit direction u, angular radius a in (0, pi/2].
-  NUSSELT_HOST_DEVICE void set_distant(const Vec3<double>& u, double a, Map map) {
-    const detail::SinCos sc = a <= 0.0625 ? detail::small_angle_sin_cos(a) : detail::sin_cos(a);
-    set_direction(u, 1, sc.sin, sc.cos, sc.cos * sc.cos, map);
+  // A distant light in unit direction u, angular radius in (0, pi/2].
+  NUSSELT_HOST_DEVICE void set_distant(const Vec3<double>& u, const AngularRadius& radius,
+                                       Map map) {
+    set_direction(u, 1, radius.sin, radius.cos, radius.cos * radius.cos, map);
   }
 
   // Sphere of radius r at offset v = c - p (finite inputs, r > 0). The set-ups take their

@@ -11,10 +11,9 @@ namespace {
 class SunLight final : public CapLight {
 public:
   SunLight(const Scene& scene, const Emitter& e, Map map)
-      : CapLight(map, e.radiance), to_light_(e.to_light), alpha_(e.half_angle),
-        sin_alpha_(std::sin(e.half_angle)),
+      : CapLight(map, e.radiance), to_light_(e.to_light), sin_alpha_(std::sin(e.half_angle)),
         one_minus_cos_(2 * std::sin(e.half_angle / 2) * std::sin(e.half_angle / 2)),
-        irradiance_(e.irradiance), radius_(scene.scene_scale) {}
+        cap_radius_(e.half_angle), irradiance_(e.irradiance), radius_(scene.scene_scale) {}
 
   void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const override {
     s->begin();
@@ -45,11 +44,12 @@ public:
 
 private:
   ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const override {
-    return ProjectedCap<double>::distant(to_core(to_light_), alpha_, to_core(sp.n), map);
+    return ProjectedCap<double>::distant(to_core(to_light_), cap_radius_, to_core(sp.n), map);
   }
 
   V3 to_light_;
-  double alpha_, sin_alpha_, one_minus_cos_;
+  double sin_alpha_, one_minus_cos_;
+  AngularRadius cap_radius_; // its sine and cosine for the projected set-up, once
   Rgb irradiance_;
   double radius_;
 };
