@@ -285,7 +285,11 @@ void Bsdf::finalize() {
   }
 }
 
-Rgb bsdf_eval(const Bsdf& b, V3 wi, V3 wo) {
+// The directions by reference, copied by component (docs/renderer.md, round 13: by value,
+// or copied whole, they moved in 16-byte halves the processor cannot forward from the
+// caller's fresh 8-byte stores).
+Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
+  V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
   if (!orient(b, &wi, &wo) || wo.z <= 0) return Rgb(0);
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
@@ -310,7 +314,8 @@ Rgb bsdf_eval(const Bsdf& b, V3 wi, V3 wo) {
   }
 }
 
-double bsdf_pdf(const Bsdf& b, V3 wi, V3 wo) {
+double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
+  V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
   if (!orient(b, &wi, &wo) || wo.z <= 0) return 0;
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
@@ -328,7 +333,8 @@ double bsdf_pdf(const Bsdf& b, V3 wi, V3 wo) {
   }
 }
 
-bool bsdf_sample(const Bsdf& b, V3 wi, double u1, double ux, double uy, BsdfSample* out) {
+bool bsdf_sample(const Bsdf& b, const V3& wi_in, double u1, double ux, double uy, BsdfSample* out) {
+  V3 wi{wi_in.x, wi_in.y, wi_in.z};
   const bool flip = b.twosided && wi.z < 0;
   if (flip) wi.z = -wi.z;
   if (wi.z <= 0) return false;

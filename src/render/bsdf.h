@@ -40,11 +40,11 @@ struct BsdfSample {
 };
 
 // f(wi, wo) cos(theta_o); 0 for delta lobes.
-Rgb bsdf_eval(const Bsdf& b, V3 wi, V3 wo);
+Rgb bsdf_eval(const Bsdf& b, const V3& wi, const V3& wo);
 // Solid-angle pdf of bsdf_sample() producing wo (non-delta part).
-double bsdf_pdf(const Bsdf& b, V3 wi, V3 wo);
+double bsdf_pdf(const Bsdf& b, const V3& wi, const V3& wo);
 // u1 selects the lobe, u2 the direction. Returns false when nothing was sampled.
-bool bsdf_sample(const Bsdf& b, V3 wi, double u1, double u2x, double u2y, BsdfSample* out);
+bool bsdf_sample(const Bsdf& b, const V3& wi, double u1, double u2x, double u2y, BsdfSample* out);
 
 double fresnel_dielectric(double cos_i, double eta);
 // Directional albedos of a rough dielectric interface (relative index eta, light arriving

@@ -64,7 +64,7 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   const Bsdf& b = s_.bsdfs[size_t(shape.bsdf)];
   const double c = -dot(d, h.n);
   if (c == 0 || (!b.twosided && c < 0)) return false;
-  Shading sh;
+  Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
   sh.p = h.p;
   sh.ns = c > 0 ? h.n : -h.n;
   sh.frame = Basis(sh.ns);
@@ -73,7 +73,6 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
   sh.wi_local = sh.frame.to_local(-d);
   sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
-  *out = sh;
   return true;
 }
 

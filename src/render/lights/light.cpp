@@ -20,7 +20,7 @@ double ConeSetup::pdf(V3 w) const {
   return 1 / (2 * kPi * one_minus_cos);
 }
 
-double shadow_tmax(double dist, V3 q) {
+double shadow_tmax(double dist, const V3& q) {
   return dist * (1 - 1e-6) - 1e-6 * max_comp(vmax(q, -q));
 }
 

@@ -112,7 +112,7 @@ std::vector<std::unique_ptr<Light>> make_lights(const Scene& scene, Map map);
 
 // Shadow-ray length to a light point at distance dist: short of the light's own surface by
 // its rounding error (relative to the magnitude of the point's coordinates).
-double shadow_tmax(double dist, V3 light_point);
+double shadow_tmax(double dist, const V3& light_point);
 
 // Factories, one per file.
 std::unique_ptr<Light> make_sphere_light(const Scene&, const Emitter&, Map);
