@@ -124,6 +124,7 @@ void expect_map_set_up_matches(const ProjectedCap<T>& any, const ProjectedCap<T>
     done.complete_for(m);
     const CapGeometry& d = done.geometry();
     const bool completes = o.radial_left_out && one.sampling_map(m) == Map::radial;
+    EXPECT_EQ(one.lacks_fields_for(m), completes) << map_name(m);
     EXPECT_EQ(std::memcmp(&d, completes ? &a : &o, offsetof(CapGeometry, lune_rays_from_top)), 0)
         << "completed for " << map_name(m);
     EXPECT_EQ(d.lune_rays_from_top, (completes ? a : o).lune_rays_from_top);

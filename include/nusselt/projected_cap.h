@@ -180,10 +180,14 @@ public:
   // Afterwards the cap is, field for field, the one set up for `map`. For a renderer that
   // sets up every light for its weight (F) and samples only the one it picks.
   NUSSELT_HOST_DEVICE void complete_for(Map map) {
+    if (lacks_fields_for(map)) detail::set_radial_fields(geo_);
+  }
+  // Whether complete_for(map) has anything to do. Only partial caps have the radial map's
+  // own fields (one that check_representable made invisible keeps its radial_left_out).
+  NUSSELT_HOST_DEVICE bool lacks_fields_for(Map map) const {
     const bool partial =
         geo_.config == Configuration::ellipse_lune || geo_.config == Configuration::lune;
-    if (partial && geo_.radial_left_out && sampling_map(map) == Map::radial)
-      detail::set_radial_fields(geo_);
+    return partial && geo_.radial_left_out && sampling_map(map) == Map::radial;
   }
 
   // u in [0,1]^2 -> direction and its solid-angle pdf. An empty cap returns the normal with

@@ -35,8 +35,7 @@ protected:
   void build_projected(const ShadingPoint& sp, bool need_weight, LightSetup* s) const {
     if (!need_weight) return build(sp, s);
     s->build_cap([&] { return make_cap(sp, Map::parallel); });
-    s->cap_for_weight =
-        s->cap.geometry().radial_left_out && s->cap.sampling_map(map_) == Map::radial;
+    s->cap_for_weight = s->cap.lacks_fields_for(map_);
     s->deferred = s->cap_for_weight;
   }
 
