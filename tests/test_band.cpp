@@ -73,8 +73,8 @@ TEST(Band, GuessesAreWithinTheOneStepBounds) {
 }
 
 // One Halley step: sin phi and cos phi within 2 ulps (relative, 2^-52) of the 113-bit root for
-// the same c and m; measured 1.25 (the solve looped before: 2-3 Halley steps on w = 2 phi and
-// a last sin_cos of w / 2, 1.49 ulps on this grid).
+// the same c and m; measured 1.27 (1.25 before round 14's sine kernel; the solve looped before: 2-3
+// Halley steps on w = 2 phi and a last sin_cos of w / 2, 1.49 ulps on this grid).
 TEST(Band, OneHalleyStepGivesTheRootToRounding) {
   double worst = 0, worst_u = 0, worst_omc = 0;
   for (double u : band_grid()) {

@@ -126,7 +126,7 @@ TEST(Heights, WholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {
 }
 
 // The parallel map (parallel_whole_ellipse): the band angle phi = atan2(sin phi, cos phi) of
-// the (sin, cos) pair its solve found (whose 1.25 ulps test_band.cpp bounds), the point at
+// the (sin, cos) pair its solve found (whose 1.27 ulps test_band.cpp bounds), the point at
 // chord position 2s - 1. The sum of squares measured 3.35 ulps on z^2 here; the product of
 // the chord's gaps it replaced, 2.8e8 on the hemisphere less 1e-9.
 TEST(Heights, ParallelWholeEllipseHeightIsExactUpToTheRimAndTheHorizon) {

@@ -61,7 +61,7 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE RotatedAngle halley_rotate(SinCos sc, double 
 // K = (f''/(2f'))^2 - f'''/(6f'). For f = 2 phi + sin 2 phi on [0, pi/4], K = (2 tan^2 phi + 1)/3
 // <= 1, so the error after the step is below (3e-7)^3 phi = 2.7e-20 phi; for
 // g = 2 psi - sin 2 psi, K psi^2 = (2 psi^2 cot^2 psi + psi^2)/3 <= 0.87: relative error below
-// 0.87 (3.6e-8)^3. What is left is the rounding of the residual: measured 1.25 ulps in sin
+// 0.87 (3.6e-8)^3. What is left is the rounding of the residual: measured 1.27 ulps in sin
 // and cos of phi (relative, 2^-52) against a 113-bit root (tests/test_band.cpp).
 NUSSELT_HOST_DEVICE NUSSELT_NOINLINE inline BandAngle solve_ellipse_band(double c, double c_comp) {
   if (!(c > 0)) return {0, 1, 0, 0};      // bottom of the band

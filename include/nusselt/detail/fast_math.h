@@ -45,19 +45,20 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double negate_if(bool c, double y) {
 #endif
 }
 
-// sin(x) for |x| <= pi/4: Taylor series through x^17. The remainder x^19/19! is below
-// 1e-19 relative there, and the correction term x^3 p is at most x/6: the result is within
-// about 0.6 ulp. p(w), w = x^2: its first two terms by Horner's rule (they carry the
-// result's rounding), the rest q in pairs (c_k + c_{k+1} w) joined by powers of w (Estrin's
-// scheme): a chain of 6 multiply-adds instead of 9 (the sine is on the path of every radial
-// sample).
+// sin(x) for |x| <= pi/4 (and a little beyond) as x + x w p(w), w = x^2: p is the Taylor
+// series of (sin x - x) / (x w) economised to degree 5 by Chebyshev truncation on
+// w in [0, 0.617] (tools/trig_polynomial.py, in exact rationals; it changes sin by at most
+// 2^-56 relative, the degree-7 Taylor polynomial it replaces took one more multiply-add in
+// the chain). The correction x w p is at most x/6: the result is within about 0.6 ulp.
+// p's first two terms by Horner's rule (they carry the result's rounding), the rest in
+// pairs (p_k + p_(k+1) w) joined by w^2 (Estrin's scheme): a chain of 5 multiply-adds (the
+// sine is on the path of every radial sample and every step of the Kepler solve).
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double sin_kernel(double x) {
   const double w = x * x, w2 = w * w;
-  const double a1 = -1.0 / 5040.0 + w * (1.0 / 362880.0);                   // 1/7!, 1/9!
-  const double a2 = -1.0 / 39916800.0 + w * (1.0 / 6227020800.0);           // 1/11!, 1/13!
-  const double a3 = -1.0 / 1307674368000.0 + w * (1.0 / 355687428096000.0); // 1/15!, 1/17!
-  const double q = a1 + w2 * (a2 + w2 * a3);
-  const double p = -1.0 / 6.0 + w * (1.0 / 120.0 + w * q); // 1/3!, 1/5!
+  const double a1 = -0x1.a01a019e83622p-13 + w * 0x1.71de37962729bp-19; // p2, p3
+  const double a2 = -0x1.ae600a97f7e83p-26 + w * 0x1.5e0af2759efd2p-33; // p4, p5
+  const double q = a1 + w2 * a2;
+  const double p = -0x1.5555555555555p-3 + w * (0x1.1111111110bb1p-7 + w * q); // p0, p1
   return x + x * w * p;
 }
 
@@ -74,15 +75,16 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double one_minus_cos_kernel(double x) {
   return w * (0.5 + w * (-1.0 / 24.0 + w * q)); // 1/2!, 1/4!, 1/22! above
 }
 
-// 1 - cos(x) for |x| <= pi/4 (and a little beyond): the series through x^16 (remainder
-// x^18/18! below 1e-17 relative there, 0.06 ulp), evaluated as one_minus_cos_kernel.
+// 1 - cos(x) for |x| <= pi/4 (and a little beyond) as w (1/2 + w r(w)): r is the Taylor
+// series of (1 - cos x - w/2) / w^2 economised to degree 5 on w in [0, 0.617]
+// (tools/trig_polynomial.py: at most 2^-59 relative; the Taylor polynomial of degree 6 it
+// replaces, one multiply-add more), evaluated as one_minus_cos_kernel.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double one_minus_cos_quarter_kernel(double x) {
   const double w = x * x, w2 = w * w;
-  const double a1 = 1.0 / 720.0 + w * (-1.0 / 40320.0);                  // 1/6!, 1/8!
-  const double a2 = 1.0 / 3628800.0 + w * (-1.0 / 479001600.0);          // 1/10!, 1/12!
-  const double a3 = 1.0 / 87178291200.0 + w * (-1.0 / 20922789888000.0); // 1/14!, 1/16!
-  const double q = a1 + w2 * (a2 + w2 * a3);
-  return w * (0.5 + w * (-1.0 / 24.0 + w * q)); // 1/2!, 1/4!
+  const double a1 = 0x1.6c16c16c16966p-10 + w * -0x1.a01a019f4e8a1p-16; // r1, r2
+  const double a2 = 0x1.27e4fa17a6c44p-22 + w * -0x1.1eeb68b22a59fp-29; // r3, r4
+  const double q = a1 + w2 * (a2 + w2 * 0x1.907d7aca02977p-37);         // r5
+  return w * (0.5 + w * (-0x1.5555555555555p-5 + w * q));               // r0
 }
 
 // sin, cos and 1 - cos of one angle.
