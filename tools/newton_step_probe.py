@@ -23,42 +23,23 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-LOOP = """  for (int i = 1; i <= kMaxSolveIterations; ++i) {
-    double d1 = 0, d2 = 0, d3 = 0;
-    const double r = fn(x, &d1, &d2, &d3) - target;
-    if (r == 0) return {x, i};
-    if (r < 0)
-      b.lo = x, b.r_lo = r;
-    else
-      b.hi = x, b.r_hi = r;
-    const double xn = x + taylor_step(r, d1, d2, d3);
-    const StepEnd e = end_of_step(x, xn, b, ::fabs(r) <= residual_stop, &prev);
-    if (e.done) return {e.x, i};
-    x = e.x;
-  }
-  return {x, kMaxSolveIterations};"""
-
-PROBED = """  double x1 = 0, h1 = 0;
-  bool first = false;
-  auto done = [&](double xf, int i) {
-    if (first) probe::record(h1 / ::fabs(x1), ::fabs(x1 - xf) / ::fabs(xf));
-    return Solve{xf, i};
-  };
-  for (int i = 1; i <= kMaxSolveIterations; ++i) {
-    double d1 = 0, d2 = 0, d3 = 0;
-    const double r = fn(x, &d1, &d2, &d3) - target;
-    if (r == 0) return done(x, i);
-    if (r < 0)
-      b.lo = x, b.r_lo = r;
-    else
-      b.hi = x, b.r_hi = r;
-    const double xn = x + taylor_step(r, d1, d2, d3);
-    if (i == 1) x1 = xn, h1 = ::fabs(xn - x), first = xn > b.lo && xn < b.hi && xn != 0;
-    const StepEnd e = end_of_step(x, xn, b, ::fabs(r) <= residual_stop, &prev);
-    if (e.done) return done(e.x, i);
-    x = e.x;
-  }
-  return done(x, kMaxSolveIterations);"""
+# Line edits inside solve_increasing_curved: each line must occur there exactly once.
+EDITS = [
+    ("  for (int i = 1; i <= kMaxSolveIterations; ++i) {",
+     "  double x1 = 0, h1 = 0;\n"
+     "  bool first = false;\n"
+     "  auto done = [&](double xf, int i) {\n"
+     "    if (first) probe::record(h1 / ::fabs(x1), ::fabs(x1 - xf) / ::fabs(xf));\n"
+     "    return Solve{xf, i};\n"
+     "  };\n"
+     "  for (int i = 1; i <= kMaxSolveIterations; ++i) {"),
+    ("    if (r == 0) return {x, i};", "    if (r == 0) return done(x, i);"),
+    ("    const double xn = x + taylor_step(r, d1, d2, d3);",
+     "    const double xn = x + taylor_step(r, d1, d2, d3);\n"
+     "    if (i == 1) x1 = xn, h1 = ::fabs(xn - x), first = xn > b.lo && xn < b.hi && xn != 0;"),
+    ("    if (e.done) return {e.x, i};", "    if (e.done) return done(e.x, i);"),
+    ("  return {x, kMaxSolveIterations};", "  return done(x, kMaxSolveIterations);"),
+]
 
 SOLVE = "template <class Fn>\nNUSSELT_HOST_DEVICE inline Solve solve_increasing_curved("
 
@@ -106,9 +87,15 @@ def main():
         shutil.copytree(os.path.join(ROOT, "include"), inc)
         path = os.path.join(inc, "nusselt/detail/stable_math.h")
         text = open(path).read()
-        if LOOP not in text or SOLVE not in text:
-            sys.exit("newton_step_probe: solve_increasing_curved has changed; update LOOP")
-        text = text.replace(LOOP, PROBED).replace(SOLVE, RECORDER + SOLVE)
+        start = text.find(SOLVE)
+        end = text.find("\n}\n", start)
+        body = text[start:end]
+        for old, new in EDITS:
+            if start < 0 or body.count(old) != 1:
+                sys.exit("newton_step_probe: solve_increasing_curved has changed: "
+                         f"{old.strip()!r}")
+            body = body.replace(old, new)
+        text = text[:start] + RECORDER + body + text[end:]
         includes = "#pragma once\n#include <cmath>\n#include <cstdio>\n#include <string>"
         text = text.replace("#pragma once", includes, 1)
         open(path, "w").write(text)
