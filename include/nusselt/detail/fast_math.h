@@ -104,8 +104,9 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE SinCos sin_cos_to_quarter_pi(double x) {
 // map's whole-ellipse angle). The reduction is exact, by the turn's symmetries rather than
 // Cody-Waite: v = min(u, 1 - u) from whichever is exact (pi u rounded near pi would leave
 // sin with an absolute error of an ulp of pi), w = min(v, 1/2 - v) (1/2 - v exact for
-// v >= 1/4, Sterbenz), and one kernel evaluation at pi w <= pi/4, then selects: no
-// data-dependent branch (random t mispredicted sin_cos's three half the time).
+// v >= 1/4, Sterbenz), and one kernel evaluation at pi w <= pi/4, then selects (GCC
+// compiles them to jumps on u, which resolve early, a few cycles after t is loaded: bitwise
+// selects without a jump measured 7-17 % slower, docs/performance.md round 14).
 // sin(pi v) = sin w' or cos w' (v > 1/4), cos(pi u) = +-cos(pi v) (minus for u > 1/2), and
 // 1 - cos(pi u) = the kernel's 1 - cos, 1 - sin w' (no cancellation: sin w' <= 0.71) or
 // 1 + cos(pi v).
