@@ -124,8 +124,8 @@ struct Scene {
   Vec3<T> n{T(0.36), T(0.48), T(0.8)}; // unit: 0.36^2 + 0.48^2 + 0.8^2 = 1
 };
 
-// One configuration, in the API type: a sphere light (centre, radius) or a sun (unit
-// direction, angular radius). Of a sun, the light constants a renderer computes once per
+// One configuration, in the API type: a sphere light (centre pos, radius) or a sun (unit
+// direction pos, radius 0). Of a sun, the light constants a renderer computes once per
 // light: omc = 1 - cos(alpha) for its cone sampler, and for the projected set-up the angle
 // with its sine and cosine (AngularRadius; a sphere's depend on the distance). Before round
 // 13 the projected set-up of a sun took the angle and evaluated its sine and cosine.
@@ -147,7 +147,7 @@ Light<T> make_light(const Angles& a, Pcg32& rng) {
   const Vec3<double> c = (std::cos(a.beta) * std::cos(phi)) * t1 +
                          (std::cos(a.beta) * std::sin(phi)) * t2 + std::sin(a.beta) * n;
   if (a.sun)
-    return {vec_cast<T>(c), T(a.alpha), T(detail::one_minus_cos(a.alpha)), true,
+    return {vec_cast<T>(c), T(0), T(detail::one_minus_cos(a.alpha)), true,
             AngularRadius(double(T(a.alpha)))};
   const double r = 0.5 + rng.next_double(); // radius in [0.5, 1.5): scale must not matter
   const double d = r / std::sin(a.alpha);
