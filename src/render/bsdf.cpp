@@ -5,8 +5,10 @@
 #include <mutex>
 #include <vector>
 
+#include "bsdfs/dielectric.h"
+#include "bsdfs/microfacet.h"
+
 namespace nusselt::render {
-namespace {
 
 // Microfacet distribution: GGX (Trowbridge-Reitz) or Beckmann, isotropic.
 double md_D(bool ggx, double a, V3 m) {
@@ -38,6 +40,8 @@ V3 md_sample(bool ggx, double a, double u1, double u2) {
   const double phi = 2 * kPi * u2;
   return {s * std::cos(phi), s * std::sin(phi), c};
 }
+
+namespace {
 
 V3 cosine_hemisphere(double u1, double u2) {
   const double r = std::sqrt(u1), phi = 2 * kPi * u2;
@@ -290,7 +294,8 @@ void Bsdf::finalize() {
 // caller's fresh 8-byte stores).
 Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
-  if (!orient(b, &wi, &wo) || wo.z <= 0) return Rgb(0);
+  if (!orient(b, &wi, &wo) || wo.z <= 0)
+    return b.kind == Bsdf::Kind::roughdielectric ? rough_dielectric_eval(b, wi_in, wo_in) : Rgb(0);
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
     return kInvPi * wo.z * b.reflectance;
@@ -309,6 +314,8 @@ Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
     if (m > 0) r += m * fresnel_dielectric(fc, b.ior) * b.specular_reflectance;
     return r;
   }
+  case Bsdf::Kind::roughdielectric:
+    return rough_dielectric_eval(b, wi, wo);
   default:
     return Rgb(0);
   }
@@ -316,7 +323,8 @@ Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
 
 double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
-  if (!orient(b, &wi, &wo) || wo.z <= 0) return 0;
+  if (!orient(b, &wi, &wo) || wo.z <= 0)
+    return b.kind == Bsdf::Kind::roughdielectric ? rough_dielectric_pdf(b, wi_in, wo_in) : 0;
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
     return wo.z * kInvPi;
@@ -328,6 +336,8 @@ double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
     const double ps = plastic_spec_prob(b, wi.z);
     return ps * microfacet_pdf(b, wi, wo) + (1 - ps) * wo.z * kInvPi;
   }
+  case Bsdf::Kind::roughdielectric:
+    return rough_dielectric_pdf(b, wi, wo);
   default:
     return 0;
   }
@@ -337,6 +347,7 @@ bool bsdf_sample(const Bsdf& b, const V3& wi_in, double u1, double ux, double uy
   V3 wi{wi_in.x, wi_in.y, wi_in.z};
   const bool flip = b.twosided && wi.z < 0;
   if (flip) wi.z = -wi.z;
+  if (b.transmits()) return dielectric_sample(b, wi_in, u1, ux, uy, out);
   if (wi.z <= 0) return false;
   BsdfSample s;
   switch (b.kind) {

@@ -7,18 +7,36 @@
 
 namespace nusselt::render {
 
+// Parameters given as textures: indices into Scene::textures (-1: the constant value).
+struct BsdfTextures {
+  int reflectance = -1, diffuse_reflectance = -1, specular_reflectance = -1;
+  int specular_transmittance = -1, alpha = -1;
+};
+
 struct Bsdf {
-  enum class Kind { diffuse, conductor, roughconductor, plastic, roughplastic, null };
+  enum class Kind {
+    diffuse,
+    conductor,
+    roughconductor,
+    plastic,
+    roughplastic,
+    null,
+    dielectric,     // bsdfs/dielectric.cpp, these three
+    thindielectric, //
+    roughdielectric //
+  };
   Kind kind = Kind::diffuse;
   bool twosided = false;
-  Rgb reflectance{0.5};          // diffuse
-  Rgb eta{0.0}, k{1.0};          // conductors (complex index of refraction)
-  Rgb specular_reflectance{1.0}; // conductors, plastics
-  Rgb diffuse_reflectance{0.5};  // plastics
-  double alpha = 0.1;            // rough*: microfacet roughness
-  bool ggx = true;               // rough*: GGX (else Beckmann)
-  double ior = 1.49 / 1.000277;  // plastics: int_ior / ext_ior
-  bool nonlinear = false;        // plastics
+  Rgb reflectance{0.5};            // diffuse
+  Rgb eta{0.0}, k{1.0};            // conductors (complex index of refraction)
+  Rgb specular_reflectance{1.0};   // conductors, plastics
+  Rgb diffuse_reflectance{0.5};    // plastics
+  Rgb specular_transmittance{1.0}; // dielectrics
+  double alpha = 0.1;              // rough*: microfacet roughness
+  bool ggx = true;                 // rough*: GGX (else Beckmann)
+  double ior = 1.49 / 1.000277;    // plastics, dielectrics: int_ior / ext_ior
+  bool sample_visible = true;      // roughdielectric: sample the visible normals
+  bool nonlinear = false;          // plastics
   // Derived by finalize(), as Mitsuba 3 defines them (docs/renderer.md, "Materials"):
   double fdr_int = 0;       // plastics: internal reflectance of the diffuse light (smooth:
                             // Egan-Hilgeman fit; rough: 2 mean(mu R_int(mu)) over the table)
@@ -27,9 +45,16 @@ struct Bsdf {
   // mu = max(1e-6, k / 63), interpolated linearly in mu
   static constexpr int kTransmittanceRes = 64;
   std::array<double, kTransmittanceRes> transmittance{};
-  void finalize(); // computes the derived members
+  BsdfTextures textures;
+  bool textured = false; // any of them (make_shading then resolves them at the hit)
+  void finalize();       // computes the derived members
   // Only delta lobes (no light-sampling contribution at all).
-  bool pure_delta() const { return kind == Kind::conductor; }
+  bool pure_delta() const {
+    return kind == Kind::conductor || kind == Kind::dielectric || kind == Kind::thindielectric;
+  }
+  // Scatters into both hemispheres: shaded in the frame of the geometric normal (wi.z < 0
+  // from the inside), never twosided.
+  bool transmits() const { return kind >= Kind::dielectric; }
 };
 
 struct BsdfSample {

@@ -22,7 +22,7 @@ Rgb Integrator::direct(V3 o, V3 d, Sampler& smp, Workspace& ws) const {
     if (!bsdf_sample(*sh.bsdf, sh.wi_local, u1, u2.x, u2.y, &bs)) continue;
     const V3 w = sh.frame.to_world(bs.wo);
     Hit h2;
-    const Rgb Le = intersect(s_, sh.sp.o, w, &h2)
+    const Rgb Le = intersect(s_, ray_origin(sh, w), w, &h2)
                        ? hit_emitter(h2, w, &sh, &c, nb, bs.pdf, ne, bs.delta)
                        : escaped(w, &sh, &c, nb, bs.pdf, ne, bs.delta);
     L += (1.0 / nb) * bs.weight * Le;

@@ -61,18 +61,24 @@ Workspace Integrator::make_workspace() const {
 bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   const Shape& shape = s_.shapes[size_t(h.shape)];
   if (shape.bsdf < 0) return false;
-  const Bsdf& b = s_.bsdfs[size_t(shape.bsdf)];
+  const Bsdf* bp = &s_.bsdfs[size_t(shape.bsdf)];
+  if (bp->textured) bp = resolve_textures(s_, *bp, shape, h);
+  const Bsdf& b = *bp;
   const double c = -dot(d, h.n);
-  if (c == 0 || (!b.twosided && c < 0)) return false;
+  const bool transmits = b.transmits();
+  if (c == 0 || (!b.twosided && !transmits && c < 0)) return false;
   Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
   sh.p = h.p;
   sh.ns = c > 0 ? h.n : -h.n;
-  sh.frame = Basis(sh.ns);
+  sh.frame = Basis(transmits ? h.n : sh.ns); // transmitters see both sides of h.n
   sh.bsdf = &b;
   const double eps = kOffset * std::max(max_comp(vmax(h.p, -h.p)), primitive_scale(s_, h));
   sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
   sh.wi_local = sh.frame.to_local(-d);
-  sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
+  if (transmits)
+    sh.wi_local.z = std::copysign(std::max(std::abs(sh.wi_local.z), 1e-12), c);
+  else
+    sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
   return true;
 }
 
@@ -169,7 +175,7 @@ bool Integrator::select(LightCache& c, const ShadingPoint& sp, double* u, size_t
   if (!st.usable || !lights_[light]->sample(sh.sp, st, u, &ls)) return Rgb(0);
   const V3 wo = sh.frame.to_local(ls.w);
   const Rgb f = bsdf_eval(*sh.bsdf, sh.wi_local, wo);
-  if (is_black(f)) return Rgb(0);
+  if (is_black(f) || !same_side(sh, ls.w)) return Rgb(0);
   const double tmax = std::isinf(ls.dist) ? std::numeric_limits<double>::infinity()
                                           : shadow_tmax(ls.dist, sh.sp.o + ls.dist * ls.w);
   if (occluded(s_, sh.sp.o, ls.w, tmax)) return Rgb(0);
@@ -206,7 +212,7 @@ Rgb Integrator::hit_emitter(const Hit& h, V3 w, const Shading* sh, LightCache* c
   if (e < 0) return Rgb(0);
   const size_t i = size_t(e);
   const Rgb Le = lights_[i]->radiance_at(h, w);
-  if (is_black(Le) || !sh || delta || ne <= 0) return Le;
+  if (is_black(Le) || !sh || delta || ne <= 0 || !same_side(*sh, w)) return Le;
   const double pl =
       selection_pdf(*c, i, sh->sp) * lights_[i]->pdf(sh->sp, sampling_setup(*c, i, sh->sp), w, &h);
   return power_heuristic(nb, pb, ne, pl) * Le;
@@ -219,7 +225,7 @@ Rgb Integrator::escaped(V3 w, const Shading* sh, LightCache* c, int nb, double p
     const Rgb Le = lights_[i]->radiance_escaped(w);
     if (is_black(Le)) continue;
     double wgt = 1;
-    if (sh && !delta && ne > 0) {
+    if (sh && !delta && ne > 0 && same_side(*sh, w)) {
       const double pl = selection_pdf(*c, i, sh->sp) *
                         lights_[i]->pdf(sh->sp, sampling_setup(*c, i, sh->sp), w, nullptr);
       wgt = power_heuristic(nb, pb, ne, pl);

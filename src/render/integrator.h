@@ -18,6 +18,16 @@ struct Shading {
   ShadingPoint sp; // what the lights see: the offset origin o, ns, the shape
 };
 
+// A direction on the viewer's side of sh (always, but for transmitting BSDFs): light samples
+// see that side only, so a transmitted direction is found by BSDF samples alone (weight 1).
+inline bool same_side(const Shading& sh, const V3& w) {
+  return !sh.bsdf->transmits() || dot(w, sh.sp.n) > 0;
+}
+// The origin of a ray leaving sh along w: offset to the side w leaves on.
+inline V3 ray_origin(const Shading& sh, const V3& w) {
+  return same_side(sh, w) ? sh.sp.o : sh.p - (sh.sp.o - sh.p);
+}
+
 // The light set-ups of one shading point, built on first use and then reused by the light
 // samples and the BSDF samples' MIS pdfs; with irradiance selection also the selection CDF.
 struct LightCache {

@@ -11,6 +11,7 @@
 #include "parser_bsdf.h"
 #include "parser_info.h"
 #include "parser_mesh.h"
+#include "parser_texture.h"
 #include "parser_xml.h"
 #include "scene.h"
 
@@ -332,6 +333,8 @@ void parse_children(xml::Ctx& ctx, pugi::xml_node root, int depth) {
       parse_include(ctx, c, depth);
     } else if (tag == "bsdf") {
       parse_bsdf(ctx, c);
+    } else if (tag == "texture") {
+      parse_texture(ctx, c);
     } else if (tag == "shape") {
       parse_shape(ctx, c);
     } else if (tag == "emitter") {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include <tiny_obj_loader.h>
 
@@ -25,6 +26,7 @@ void add_mesh_triangles(Shape& s, const Mat4& m, const std::vector<V3>& pos,
 
 void add_rectangle(Shape& s, const Mat4& m) {
   add_mesh_triangles(s, m, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {0, 1, 2, 0, 2, 3});
+  s.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}; // Mitsuba's: (x + 1) / 2, (y + 1) / 2
 }
 
 void add_disk(Shape& s, const Mat4& m) {
@@ -39,6 +41,20 @@ void add_disk(Shape& s, const Mat4& m) {
   add_mesh_triangles(s, m, pos, idx);
 }
 
+namespace {
+// Mitsuba's cube texture coordinates, face by face (its vertex table, as a rule).
+std::array<double, 2> cube_uv(V3 p, int axis, int sign) {
+  const auto h = [](double x) { return (x + 1) / 2; };
+  if (axis == 0)
+    return sign > 0 ? std::array<double, 2>{h(p.y), h(-p.z)}
+                    : std::array<double, 2>{h(p.y), h(p.z)};
+  if (axis == 1)
+    return sign > 0 ? std::array<double, 2>{h(-p.x), h(-p.z)}
+                    : std::array<double, 2>{h(p.z), h(p.x)};
+  return sign > 0 ? std::array<double, 2>{h(p.y), h(p.x)} : std::array<double, 2>{h(-p.y), h(p.x)};
+}
+} // namespace
+
 void add_cube(Shape& s, const Mat4& m) {
   std::vector<V3> pos;
   std::vector<unsigned> idx;
@@ -52,6 +68,7 @@ void add_cube(Shape& s, const Mat4& m) {
       const unsigned b = unsigned(pos.size());
       pos.push_back(nn - u - v), pos.push_back(nn + u - v), pos.push_back(nn + u + v),
           pos.push_back(nn - u + v);
+      for (size_t k = b; k < pos.size(); ++k) s.uvs.push_back(cube_uv(pos[k], axis, sign));
       idx.insert(idx.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
     }
   add_mesh_triangles(s, m, pos, idx);
@@ -79,12 +96,34 @@ void add_obj(Shape& s, const Mat4& m, const std::string& path, const std::string
   for (const V3& q : pos)
     if (!finite(q)) fail("OBJ file '" + path + "' has a non-finite vertex");
   std::vector<unsigned> idx;
+  // with texture coordinates: one vertex per (position, uv) pair, v flipped (Mitsuba's
+  // flip_tex_coords, on by default)
+  const bool has_uv = !attrib.texcoords.empty();
+  std::map<std::pair<int, int>, unsigned> welded;
+  std::vector<V3> uv_pos;
   for (const auto& sh : reader.GetShapes())
     for (const auto& ix : sh.mesh.indices) {
       if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= pos.size())
         fail("OBJ file '" + path + "' has an invalid vertex index");
-      idx.push_back(unsigned(ix.vertex_index));
+      if (!has_uv) {
+        idx.push_back(unsigned(ix.vertex_index));
+        continue;
+      }
+      const int t = ix.texcoord_index;
+      if (t >= 0 && size_t(t) >= attrib.texcoords.size() / 2)
+        fail("OBJ file '" + path + "' has an invalid texture coordinate index");
+      const auto key = std::make_pair(ix.vertex_index, t);
+      auto it = welded.find(key);
+      if (it == welded.end()) {
+        it = welded.emplace(key, unsigned(uv_pos.size())).first;
+        uv_pos.push_back(pos[size_t(ix.vertex_index)]);
+        s.uvs.push_back(t < 0 ? std::array<double, 2>{0, 0}
+                              : std::array<double, 2>{attrib.texcoords[2 * size_t(t)],
+                                                      1 - attrib.texcoords[2 * size_t(t) + 1]});
+      }
+      idx.push_back(it->second);
     }
+  if (has_uv) pos = std::move(uv_pos);
   const size_t before = s.indices.size();
   add_mesh_triangles(s, m, pos, idx);
   if (s.indices.size() == before) fail("OBJ file '" + path + "' has no triangles");

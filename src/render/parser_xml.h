@@ -32,6 +32,7 @@ struct Ctx {
   mutable std::map<std::string, bool> defines;
   Scene* scene = nullptr;
   std::map<std::string, int> bsdf_ids;
+  std::map<std::string, int> texture_ids; // <texture id>: index in Scene::textures
 
   // Parses `text` as a new source; malformed XML is reported at `file`:line.
   Source& add_source(const std::string& text, const std::string& file, const std::string& dir);

@@ -38,8 +38,8 @@ Rgb Integrator::path(V3 o, V3 d, Sampler& smp, Workspace& ws) const {
     beta *= bs.weight;
     if (!finite(beta) || is_black(beta)) break;
     prev = sh, prev_cache = &c, prev_pdf = bs.pdf, prev_delta = bs.delta;
-    o = sh.sp.o;
     d = sh.frame.to_world(bs.wo);
+    o = ray_origin(sh, d);
     if (depth >= s_.rr_depth) {
       const double q = std::min(0.95, max_comp(beta));
       if (smp.next1d() >= q) break;

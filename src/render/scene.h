@@ -1,5 +1,6 @@
 // The renderer's internal scene description (what the XML parser builds).
 #pragma once
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include "bsdf.h"
 #include "geom.h"
 #include "render.h"
+#include "textures/texture.h"
 
 namespace nusselt::render {
 
@@ -22,7 +24,8 @@ struct Shape {
   std::vector<V3> positions;
   std::vector<unsigned> indices; // 3 per triangle
   std::vector<V3> face_normals;
-  std::vector<double> area_cdf; // cumulative triangle areas (for area lights)
+  std::vector<std::array<double, 2>> uvs; // per vertex (u, v), as Mitsuba's; empty: none
+  std::vector<double> area_cdf;           // cumulative triangle areas (for area lights)
   double area = 0;
   bool flip_normals = false;
   int bsdf = -1;     // index into Scene::bsdfs; -1 = null (invisible unless emitting)
@@ -50,8 +53,9 @@ struct Scene {
   std::vector<Shape> shapes;
   std::vector<Bsdf> bsdfs;
   std::vector<Emitter> emitters;
-  int environment = -1;  // constant emitter index
-  std::vector<int> suns; // directional emitters with angle > 0
+  std::vector<Texture> textures; // what Bsdf::textures and Emitter::texture index
+  int environment = -1;          // constant emitter index
+  std::vector<int> suns;         // directional emitters with angle > 0
 
   // sensor
   Mat4 camera_to_world;

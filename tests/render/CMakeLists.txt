@@ -3,7 +3,8 @@ if(NOT TARGET nusselt_render)
   return()
 endif()
 
-add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp)
+add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp
+  test_dielectric.cpp)
 target_link_libraries(nusselt_render_tests PRIVATE nusselt_render nusselt::core nusselt::common
   GTest::gtest_main nusselt_warnings)
 target_compile_definitions(nusselt_render_tests PRIVATE
