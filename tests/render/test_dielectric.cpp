@@ -250,7 +250,27 @@ TEST(RoughDielectric, EnergyAtMostOneAndSamplingAgreesWithEval) {
       quad *= (2.0 / nt) * (2 * kPi / np);
       EXPECT_NEAR(mean, quad, 5 * se + 2e-3) << "mu " << mu << " ggx " << ggx;
       EXPECT_LE(mean, 1 + 5 * se) << "mu " << mu;
-      EXPECT_GT(mean, 0.8) << "mu " << mu; // Smith masking loses little at alpha 0.3
+    }
+}
+
+// Nearly smooth, the interface loses (almost) nothing: R + T = 1 as for `dielectric`.
+TEST(RoughDielectric, NearlySmoothConservesEnergy) {
+  const double n = 1.5;
+  for (bool ggx : {true, false})
+    for (double mu : {0.9, 0.3, -0.95, -0.7, -0.5}) {
+      const nr::Bsdf b = glass(nr::Bsdf::Kind::roughdielectric, n, ggx, 0.01);
+      const nr::V3 wi = incident(mu);
+      const double eta_t_over_i = mu > 0 ? n : 1 / n;
+      Rng u{42};
+      const int count = 20000;
+      double sum = 0;
+      for (int i = 0; i < count; ++i) {
+        nr::BsdfSample s;
+        if (nr::bsdf_sample(b, wi, u(), u(), u(), &s))
+          sum += s.weight[0] * (s.wo.z * mu < 0 ? eta_t_over_i * eta_t_over_i : 1);
+      }
+      // masking at alpha 0.01 costs < 0.1 %; the weights vary by little more
+      EXPECT_NEAR(sum / count, 1, 3e-3) << "mu " << mu << " ggx " << ggx;
     }
 }
 

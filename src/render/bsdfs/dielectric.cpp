@@ -90,7 +90,11 @@ bool rough_sample(const Bsdf& b, V3 wi, double u1, double ux, double uy, BsdfSam
       b.sample_visible ? md_sample_visible(b.ggx, a, wi_up, ux, uy) : md_sample(b.ggx, a, ux, uy);
   const Refraction r = fresnel_refraction(dot(wi, m), b.ior);
   BsdfSample s;
-  s.wo = u1 <= r.F ? reflect(wi, m) : refract(wi, m, r.cos_t, r.eta_ti);
+  const bool reflected = u1 <= r.F;
+  s.wo = reflected ? reflect(wi, m) : refract(wi, m, r.cos_t, r.eta_ti);
+  // a facet can send wo to the other side than its lobe's: then (wi, wo) has another
+  // half vector, and that is not how wo was drawn
+  if (reflected != (s.wo.z * wi.z > 0)) return false;
   s.pdf = rough_dielectric_pdf(b, wi, s.wo);
   if (!(s.pdf > 0)) return false;
   s.weight = rough_dielectric_eval(b, wi, s.wo) / s.pdf;
