@@ -1,0 +1,169 @@
+// Textures: the bitmap lookup (filters, wrap modes, sRGB decoding, raw) on images written
+// here, the checkerboard rule, and a textured diffuse plane under a constant environment,
+// whose every pixel is the texture's value at the point it sees (uv from the rectangle's
+// own parametrisation, computed here).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <render.h>
+#include <textures/texture.h>
+
+namespace nr = nusselt::render;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double srgb_decode(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+double srgb_encode(double v) { // what write_image's PNG stores, before rounding
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+}
+
+// A 4 x 2 image, texel (x, y) = (x / 4 + 0.1, y / 2 + 0.2, 0.5), written as `ext`.
+std::string write_test_image(const std::string& ext) {
+  nr::Image im;
+  im.width = 4, im.height = 2;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x)
+      for (float v : {float(x / 4.0 + 0.1), float(y / 2.0 + 0.2), 0.5f}) im.rgb.push_back(v);
+  const std::string path = ::testing::TempDir() + "/nusselt_tex" + ext;
+  nr::write_image(path, im);
+  return path;
+}
+
+nr::Rgb texel(int x, int y) {
+  return {x / 4.0 + 0.1, y / 2.0 + 0.2, 0.5};
+}
+
+TEST(Bitmap, NearestAndBilinearWithWrapModes) {
+  nr::Texture t;
+  nr::load_bitmap(&t, write_test_image(".pfm"), false, "test");
+  ASSERT_EQ(t.width, 4);
+  ASSERT_EQ(t.height, 2);
+  t.nearest = true;
+  // v = 0 is the image's first row (PFM stores rows bottom-up; read_image turns them)
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const nr::Rgb c = t.eval((x + 0.3) / 4, (y + 0.6) / 2), e = texel(x, y);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], e[k], 1e-6);
+    }
+  t.nearest = false;
+  // bilinear: texel centres at half-integers; between two centres, their mean
+  const nr::Rgb mid = t.eval(2.0 / 4, 0.25), e = 0.5 * (texel(1, 0) + texel(2, 0));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mid[k], e[k], 1e-6);
+  // repeat: u + 1 is u; across the seam, texel 3 blends with texel 0
+  const nr::Rgb seam = t.eval(1.0, 0.25), es = 0.5 * (texel(3, 0) + texel(0, 0));
+  EXPECT_NEAR(seam[0], es[0], 1e-6);
+  EXPECT_NEAR(t.eval(1.3, 0.25)[0], t.eval(0.3, 0.25)[0], 1e-12);
+  t.wrap = nr::Texture::Wrap::mirror;
+  EXPECT_NEAR(t.eval(1.3, 0.25)[0], t.eval(0.7, 0.25)[0], 1e-12);
+  EXPECT_NEAR(t.eval(-0.2, 0.25)[0], t.eval(0.2, 0.25)[0], 1e-12);
+  t.wrap = nr::Texture::Wrap::clamp;
+  EXPECT_NEAR(t.eval(1.7, 0.25)[0], texel(3, 0)[0], 1e-6);
+  EXPECT_NEAR(t.eval(-3, 0.25)[0], texel(0, 0)[0], 1e-6);
+  // to_uv: u scaled by 2
+  t.wrap = nr::Texture::Wrap::repeat, t.nearest = true, t.to_uv[0] = 2;
+  EXPECT_NEAR(t.eval(0.3 / 4, 0.25)[0], texel(0, 0)[0], 1e-6);
+  EXPECT_NEAR(t.eval(0.6 / 4, 0.25)[0], texel(1, 0)[0], 1e-6);
+}
+
+// 8-bit PNG: sRGB-decoded (Mitsuba's RGB variants), or the stored code / 255 with raw.
+TEST(Bitmap, PngIsSrgbDecodedUnlessRaw) {
+  const std::string png = write_test_image(".png");
+  nr::Texture lin, raw;
+  nr::load_bitmap(&lin, png, false, "test");
+  nr::load_bitmap(&raw, png, true, "test");
+  lin.nearest = raw.nearest = true;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const double u = (x + 0.5) / 4, v = (y + 0.5) / 2;
+      for (int k = 0; k < 3; ++k) {
+        const double code = std::round(255 * srgb_encode(texel(x, y)[k])) / 255;
+        EXPECT_NEAR(raw.eval(u, v)[k], code, 1e-6);
+        EXPECT_NEAR(lin.eval(u, v)[k], srgb_decode(code), 1e-6);
+      }
+    }
+}
+
+TEST(Bitmap, BadFilesNameTheProblem) {
+  const std::string path = ::testing::TempDir() + "/nusselt_bad.png";
+  const std::string good = write_test_image(".png");
+  std::FILE* in = std::fopen(good.c_str(), "rb");
+  ASSERT_TRUE(in);
+  char head[60];
+  const size_t n = std::fread(head, 1, sizeof head, in);
+  std::fclose(in);
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  ASSERT_TRUE(out);
+  std::fwrite(head, 1, n, out); // a truncated PNG
+  std::fclose(out);
+  nr::Texture t;
+  try {
+    nr::load_bitmap(&t, path, false, "scene.xml:7");
+    FAIL() << "no error";
+  } catch (const nr::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.xml:7: cannot read image"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Checkerboard, Mitsubas_rule) {
+  nr::Texture t;
+  t.color0 = nr::Rgb(1), t.color1 = nr::Rgb(0);
+  EXPECT_EQ(t.eval(0.2, 0.3)[0], 1);
+  EXPECT_EQ(t.eval(0.7, 0.8)[0], 1);
+  EXPECT_EQ(t.eval(0.7, 0.3)[0], 0);
+  EXPECT_EQ(t.eval(-0.2, 0.3)[0], 0); // -0.2 is 0.8 in the repeated square
+}
+
+// A checkerboard (scaled by to_uv) on a diffuse rectangle under a constant environment of
+// radiance 1 seen from above: each pixel centre shows the texture at its point exactly
+// (cosine-weighted environment samples of a diffuse surface carry its albedo).
+TEST(Textured, DiffusePlaneShowsTheTexture) {
+  const std::string xml = R"(<scene version="3.0.0">
+  <integrator type="direct"/>
+  <sensor type="perspective">
+    <float name="fov" value="40"/>
+    <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <sampler type="independent"><integer name="sample_count" value="1"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="16"/>
+      <rfilter type="box"/></film>
+  </sensor>
+  <texture type="checkerboard" id="checks">
+    <rgb name="color0" value="0.8, 0.6, 0.4"/><rgb name="color1" value="0.1, 0.2, 0.3"/>
+    <transform name="to_uv"><scale x="3" y="2"/></transform>
+  </texture>
+  <shape type="rectangle">
+    <transform name="to_world"><scale value="5"/></transform>
+    <bsdf type="diffuse"><ref name="reflectance" id="checks"/></bsdf>
+  </shape>
+  <emitter type="constant"/>
+</scene>)";
+  const auto scene = nr::load_scene_string(xml, "textured.xml");
+  nr::RenderOptions o;
+  o.pixel_centers = true;
+  const nr::Image im = nr::render(*scene, o).image;
+  const double tx = std::tan(20 * kPi / 180), ty = tx * 16 / 24;
+  int checked = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 24; ++x) {
+      const double px = 4 * (2 * (x + 0.5) / 24 - 1) * tx, py = 4 * (1 - 2 * (y + 0.5) / 16) * ty;
+      const double u = 3 * (px / 5 + 1) / 2, v = 2 * (py / 5 + 1) / 2;
+      const double fu = u - std::floor(u), fv = v - std::floor(v);
+      if (std::abs(fu - 0.5) < 1e-3 || std::abs(fv - 0.5) < 1e-3 || fu < 1e-3 || fv < 1e-3)
+        continue; // on a checker edge
+      const bool c0 = (fu > 0.5) == (fv > 0.5);
+      const double e[3] = {c0 ? 0.8 : 0.1, c0 ? 0.6 : 0.2, c0 ? 0.4 : 0.3};
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(im.rgb[size_t(y * 24 + x) * 3 + size_t(k)], e[k], 1e-5) << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300);
+}
+
+} // namespace
