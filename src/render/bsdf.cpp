@@ -174,6 +174,7 @@ double microfacet_pdf(const Bsdf& b, V3 wi, V3 wo) {
 }
 
 // Brings (wi, wo) to the front side for twosided BSDFs; false if the pair is black.
+// (Transmitters, twosided too, are dispatched before: bsdf_eval, bsdf_pdf.)
 bool orient(const Bsdf& b, V3* wi, V3* wo) {
   if (b.twosided && wi->z < 0) wi->z = -wi->z, wo->z = -wo->z;
   return wi->z > 0;
@@ -249,6 +250,8 @@ double rough_transmittance(const Bsdf& b, double mu) {
 
 void Bsdf::finalize() {
   alpha = std::max(alpha, 1e-4);
+  special = textured || transmits();
+  twosided = twosided || transmits();
   if (kind == Kind::plastic || kind == Kind::roughplastic) {
     fdr_int = fresnel_diffuse_reflectance(1 / ior);
     const double s = mean(specular_reflectance), d = mean(diffuse_reflectance);
@@ -293,9 +296,10 @@ void Bsdf::finalize() {
 // or copied whole, they moved in 16-byte halves the processor cannot forward from the
 // caller's fresh 8-byte stores).
 Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
+  // behind the twosided test, which one-sided BSDFs take anyway
+  if (b.twosided && __builtin_expect(b.transmits(), 0)) return dielectric_eval(b, wi_in, wo_in);
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
-  if (!orient(b, &wi, &wo) || wo.z <= 0)
-    return b.kind == Bsdf::Kind::roughdielectric ? rough_dielectric_eval(b, wi_in, wo_in) : Rgb(0);
+  if (!orient(b, &wi, &wo) || wo.z <= 0) return Rgb(0);
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
     return kInvPi * wo.z * b.reflectance;
@@ -314,17 +318,15 @@ Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
     if (m > 0) r += m * fresnel_dielectric(fc, b.ior) * b.specular_reflectance;
     return r;
   }
-  case Bsdf::Kind::roughdielectric:
-    return rough_dielectric_eval(b, wi, wo);
   default:
     return Rgb(0);
   }
 }
 
 double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
+  if (b.twosided && __builtin_expect(b.transmits(), 0)) return dielectric_pdf(b, wi_in, wo_in);
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
-  if (!orient(b, &wi, &wo) || wo.z <= 0)
-    return b.kind == Bsdf::Kind::roughdielectric ? rough_dielectric_pdf(b, wi_in, wo_in) : 0;
+  if (!orient(b, &wi, &wo) || wo.z <= 0) return 0;
   switch (b.kind) {
   case Bsdf::Kind::diffuse:
     return wo.z * kInvPi;
@@ -336,18 +338,17 @@ double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
     const double ps = plastic_spec_prob(b, wi.z);
     return ps * microfacet_pdf(b, wi, wo) + (1 - ps) * wo.z * kInvPi;
   }
-  case Bsdf::Kind::roughdielectric:
-    return rough_dielectric_pdf(b, wi, wo);
   default:
     return 0;
   }
 }
 
 bool bsdf_sample(const Bsdf& b, const V3& wi_in, double u1, double ux, double uy, BsdfSample* out) {
+  if (b.twosided && __builtin_expect(b.transmits(), 0))
+    return dielectric_sample(b, wi_in, u1, ux, uy, out);
   V3 wi{wi_in.x, wi_in.y, wi_in.z};
   const bool flip = b.twosided && wi.z < 0;
   if (flip) wi.z = -wi.z;
-  if (b.transmits()) return dielectric_sample(b, wi_in, u1, ux, uy, out);
   if (wi.z <= 0) return false;
   BsdfSample s;
   switch (b.kind) {

@@ -26,7 +26,7 @@ struct Bsdf {
     roughdielectric //
   };
   Kind kind = Kind::diffuse;
-  bool twosided = false;
+  bool twosided = false;           // shades both sides: the twosided wrapper, and every transmitter
   Rgb reflectance{0.5};            // diffuse
   Rgb eta{0.0}, k{1.0};            // conductors (complex index of refraction)
   Rgb specular_reflectance{1.0};   // conductors, plastics
@@ -47,13 +47,14 @@ struct Bsdf {
   std::array<double, kTransmittanceRes> transmittance{};
   BsdfTextures textures;
   bool textured = false; // any of them (make_shading then resolves them at the hit)
+  bool special = false;  // textured or transmits(): shaded out of line (set by finalize)
   void finalize();       // computes the derived members
   // Only delta lobes (no light-sampling contribution at all).
   bool pure_delta() const {
     return kind == Kind::conductor || kind == Kind::dielectric || kind == Kind::thindielectric;
   }
   // Scatters into both hemispheres: shaded in the frame of the geometric normal (wi.z < 0
-  // from the inside), never twosided.
+  // from the inside); finalize() makes it twosided, no twosided wrapper may hold it.
   bool transmits() const { return kind >= Kind::dielectric; }
 };
 

@@ -29,6 +29,37 @@ double primitive_scale(const Scene& s, const Hit& h) {
 
 constexpr double kOffset = 1e-6; // ray origin offset, relative (about 8 float ulps)
 
+// The shading frame, offsets and wi at h. Transmitters are shaded in the frame of the
+// geometric normal, so that wi.z < 0 says the viewer is inside; the others in the frame of
+// the normal on the viewer's side.
+template <bool kTransmits>
+[[gnu::always_inline]] inline bool fill_shading(const Scene& s, const Hit& h, V3 d, const Bsdf& b,
+                                                Shading* out) {
+  const double c = -dot(d, h.n);
+  if (c == 0 || (!kTransmits && !b.twosided && c < 0)) return false;
+  Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
+  sh.p = h.p;
+  sh.ns = c > 0 ? h.n : -h.n;
+  sh.frame = Basis(kTransmits ? h.n : sh.ns);
+  sh.bsdf = &b;
+  const double eps = kOffset * std::max(max_comp(vmax(h.p, -h.p)), primitive_scale(s, h));
+  sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
+  sh.wi_local = sh.frame.to_local(-d);
+  if (kTransmits)
+    sh.wi_local.z = std::copysign(std::max(std::abs(sh.wi_local.z), 1e-12), c);
+  else
+    sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
+  return true;
+}
+
+// Textured or transmitting BSDFs, out of line: the others' shading stays as it was.
+[[gnu::noinline]] bool special_shading(const Scene& s, const Hit& h, V3 d, const Bsdf& b,
+                                       Shading* out) {
+  const Bsdf* r = b.textured ? resolve_textures(s, b, s.shapes[size_t(h.shape)], h) : &b;
+  return r->transmits() ? fill_shading<true>(s, h, d, *r, out)
+                        : fill_shading<false>(s, h, d, *r, out);
+}
+
 } // namespace
 
 double power_heuristic(double na, double pa, double nb, double pb) {
@@ -61,25 +92,9 @@ Workspace Integrator::make_workspace() const {
 bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   const Shape& shape = s_.shapes[size_t(h.shape)];
   if (shape.bsdf < 0) return false;
-  const Bsdf* bp = &s_.bsdfs[size_t(shape.bsdf)];
-  if (bp->textured) bp = resolve_textures(s_, *bp, shape, h);
-  const Bsdf& b = *bp;
-  const double c = -dot(d, h.n);
-  const bool transmits = b.transmits();
-  if (c == 0 || (!b.twosided && !transmits && c < 0)) return false;
-  Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
-  sh.p = h.p;
-  sh.ns = c > 0 ? h.n : -h.n;
-  sh.frame = Basis(transmits ? h.n : sh.ns); // transmitters see both sides of h.n
-  sh.bsdf = &b;
-  const double eps = kOffset * std::max(max_comp(vmax(h.p, -h.p)), primitive_scale(s_, h));
-  sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
-  sh.wi_local = sh.frame.to_local(-d);
-  if (transmits)
-    sh.wi_local.z = std::copysign(std::max(std::abs(sh.wi_local.z), 1e-12), c);
-  else
-    sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
-  return true;
+  const Bsdf& b = s_.bsdfs[size_t(shape.bsdf)];
+  if (__builtin_expect(b.special, 0)) return special_shading(s_, h, d, b, out);
+  return fill_shading<false>(s_, h, d, b, out);
 }
 
 // setup(), sampling_setup() and light_contribution() are inlined at every use, as GCC did

@@ -95,9 +95,9 @@ bool rough_sample(const Bsdf& b, V3 wi, double u1, double ux, double uy, BsdfSam
   // a facet can send wo to the other side than its lobe's: then (wi, wo) has another
   // half vector, and that is not how wo was drawn
   if (reflected != (s.wo.z * wi.z > 0)) return false;
-  s.pdf = rough_dielectric_pdf(b, wi, s.wo);
+  s.pdf = dielectric_pdf(b, wi, s.wo);
   if (!(s.pdf > 0)) return false;
-  s.weight = rough_dielectric_eval(b, wi, s.wo) / s.pdf;
+  s.weight = dielectric_eval(b, wi, s.wo) / s.pdf;
   if (!finite(s.weight)) return false;
   *out = s;
   return true;
@@ -116,8 +116,8 @@ Refraction fresnel_refraction(double cos_i, double eta) {
   return r;
 }
 
-Rgb rough_dielectric_eval(const Bsdf& b, const V3& wi, const V3& wo) {
-  if (wi.z == 0 || wo.z == 0) return Rgb(0);
+Rgb dielectric_eval(const Bsdf& b, const V3& wi, const V3& wo) {
+  if (b.kind != Bsdf::Kind::roughdielectric || wi.z == 0 || wo.z == 0) return Rgb(0);
   V3 m;
   double eta;
   if (!half_vector(b, wi, wo, &m, &eta)) return Rgb(0);
@@ -130,8 +130,8 @@ Rgb rough_dielectric_eval(const Bsdf& b, const V3& wi, const V3& wo) {
   return std::abs((1 - F) * D * G * im * om / (wi.z * den * den)) * b.specular_transmittance;
 }
 
-double rough_dielectric_pdf(const Bsdf& b, const V3& wi, const V3& wo) {
-  if (wi.z == 0 || wo.z == 0) return 0;
+double dielectric_pdf(const Bsdf& b, const V3& wi, const V3& wo) {
+  if (b.kind != Bsdf::Kind::roughdielectric || wi.z == 0 || wo.z == 0) return 0;
   V3 m;
   double eta;
   if (!half_vector(b, wi, wo, &m, &eta)) return 0;

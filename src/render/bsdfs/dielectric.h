@@ -18,9 +18,9 @@ struct Refraction {
 };
 Refraction fresnel_refraction(double cos_i, double eta);
 
-Rgb rough_dielectric_eval(const Bsdf& b, const V3& wi, const V3& wo);
-double rough_dielectric_pdf(const Bsdf& b, const V3& wi, const V3& wo);
-// All three kinds.
+// All three kinds (the smooth ones: 0, their lobes are deltas).
+Rgb dielectric_eval(const Bsdf& b, const V3& wi, const V3& wo);
+double dielectric_pdf(const Bsdf& b, const V3& wi, const V3& wo);
 bool dielectric_sample(const Bsdf& b, const V3& wi, double u1, double ux, double uy,
                        BsdfSample* out);
 
