@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "parser_bsdf.h"
+#include "parser_emitter.h"
 #include "parser_info.h"
 #include "parser_mesh.h"
 #include "parser_texture.h"
@@ -22,14 +23,14 @@ constexpr int kMaxIncludeDepth = 15; // as Mitsuba's
 
 Emitter parse_emitter(xml::Ctx& ctx, pugi::xml_node n, int shape) {
   const std::string type = ctx.attr(n, "type");
-  xml::check_children(ctx, n, {});
+  xml::check_children(ctx, n, {"texture", "ref"});
   xml::Props p(ctx, n);
   Emitter e;
   if (type == "area") {
     if (shape < 0) ctx.fail(n, "an <emitter type=\"area\"> must be nested in a <shape>");
     const Shape& s = ctx.scene->shapes[size_t(shape)];
     e.kind = s.kind == Shape::Kind::sphere ? Emitter::Kind::sphere_area : Emitter::Kind::mesh_area;
-    e.radiance = p.get_rgb("radiance", Rgb(1));
+    parse_area_radiance(ctx, p, n, s, &e);
     e.shape = shape;
   } else if (shape >= 0) {
     ctx.fail(n, "only <emitter type=\"area\"> can be nested in a <shape>");
@@ -59,10 +60,11 @@ Emitter parse_emitter(xml::Ctx& ctx, pugi::xml_node n, int shape) {
   } else if (type == "constant") {
     e.kind = Emitter::Kind::constant;
     e.radiance = p.get_rgb("radiance", Rgb(1));
-  } else {
+  } else if (!parse_emitter_plugin(ctx, p, n, type, &e)) {
     ctx.fail(n, "unknown emitter plugin \"" + type +
-                    "\" (supported: area, point, directional, constant)");
+                    "\" (supported: area, point, directional, constant, spot, envmap)");
   }
+  check_texture_params(ctx, n, emitter_texture_params(type));
   p.finish();
   if (!finite(e.radiance)) ctx.fail(n, "emitter radiance is not finite");
   return e;

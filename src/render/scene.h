@@ -34,7 +34,15 @@ struct Shape {
 };
 
 struct Emitter {
-  enum class Kind { sphere_area, mesh_area, point, directional, constant } kind = Kind::point;
+  enum class Kind {
+    sphere_area,
+    mesh_area,
+    point,
+    directional,
+    constant,
+    spot,  // lights/spot.cpp
+    envmap // lights/envmap.cpp
+  } kind = Kind::point;
   Rgb radiance;          // area, constant; and the sun's disk radiance (from irradiance)
   Rgb intensity;         // point
   Rgb irradiance;        // directional
@@ -42,8 +50,14 @@ struct Emitter {
   V3 to_light;           // directional: unit direction towards the light
   double half_angle = 0; // directional: angular radius in radians (0 = delta)
   int shape = -1;
+  Mat4 to_world;               // spot, envmap
+  double cutoff = 0, beam = 0; // spot: cutoff_angle and beam_width, radians
+  double scale = 1;            // envmap
+  int texture = -1;            // Scene::textures: spot's projected texture, envmap's
+                               // bitmap, mesh area light's radiance
   bool is_delta() const {
-    return kind == Kind::point || (kind == Kind::directional && half_angle == 0);
+    return kind == Kind::point || kind == Kind::spot ||
+           (kind == Kind::directional && half_angle == 0);
   }
 };
 

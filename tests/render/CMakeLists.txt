@@ -4,7 +4,7 @@ if(NOT TARGET nusselt_render)
 endif()
 
 add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp
-  test_dielectric.cpp test_textures.cpp)
+  test_dielectric.cpp test_textures.cpp test_emitters.cpp)
 target_link_libraries(nusselt_render_tests PRIVATE nusselt_render nusselt::core nusselt::common
   GTest::gtest_main nusselt_warnings)
 target_compile_definitions(nusselt_render_tests PRIVATE

@@ -43,6 +43,12 @@ std::vector<std::unique_ptr<Light>> make_lights(const Scene& scene, Map map) {
     case Emitter::Kind::constant:
       lights.push_back(make_constant_light(scene, e));
       break;
+    case Emitter::Kind::spot:
+      lights.push_back(make_spot_light(scene, e));
+      break;
+    case Emitter::Kind::envmap:
+      lights.push_back(make_envmap_light(scene, e));
+      break;
     }
   }
   return lights;

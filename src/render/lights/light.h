@@ -120,5 +120,7 @@ std::unique_ptr<Light> make_sun_light(const Scene&, const Emitter&, Map); // dir
 std::unique_ptr<Light> make_mesh_area_light(const Scene&, const Emitter&);
 std::unique_ptr<Light> make_point_light(const Scene&, const Emitter&);
 std::unique_ptr<Light> make_constant_light(const Scene&, const Emitter&);
+std::unique_ptr<Light> make_spot_light(const Scene&, const Emitter&);
+std::unique_ptr<Light> make_envmap_light(const Scene&, const Emitter&);
 
 } // namespace nusselt::render

@@ -10,7 +10,8 @@ namespace {
 class MeshAreaLight final : public Light {
 public:
   MeshAreaLight(const Scene& scene, const Emitter& e)
-      : shape_(scene.shapes[size_t(e.shape)]), Le_(e.radiance) {
+      : shape_(scene.shapes[size_t(e.shape)]), Le_(e.radiance),
+        texture_(e.texture >= 0 ? &scene.textures[size_t(e.texture)] : nullptr) {
     // For the irradiance weight: the area-weighted centroid, a bounding radius about it,
     // and the one-sided projected areas along +-x, +-y, +-z.
     const size_t tris = shape_.indices.size() / 3;
@@ -73,7 +74,7 @@ public:
     if (cl <= 0) return false;
     ls.pdf = dist * dist / (cl * shape_.area);
     ls.dist = dist;
-    ls.Le = Le_;
+    ls.Le = texture_ ? textured(t, su * (1 - u.y), su * u.y) : Le_;
     *out = ls;
     return true;
   }
@@ -85,16 +86,24 @@ public:
   }
 
   Rgb radiance_at(const Hit& h, const V3& w) const override {
-    return dot(w, h.n) < 0 ? Le_ : Rgb(0);
+    if (!(dot(w, h.n) < 0)) return Rgb(0);
+    return texture_ ? textured(size_t(h.prim), h.bary[0], h.bary[1]) : Le_;
   }
 
   double power() const override { return mean(Le_) * kPi * shape_.area; }
 
 private:
   V3 vertex(size_t t, int k) const { return shape_.positions[shape_.indices[3 * t + size_t(k)]]; }
+  // The radiance texture at barycentrics (b1, b2) of triangle t.
+  Rgb textured(size_t t, double b1, double b2) const {
+    double u, v;
+    triangle_uv(shape_, t, b1, b2, &u, &v);
+    return texture_->eval(u, v);
+  }
 
   const Shape& shape_;
   Rgb Le_;
+  const Texture* texture_; // radiance texture, or null
   V3 centroid_;
   double bound_ = 0;
   double projected_[6] = {0, 0, 0, 0, 0, 0};
