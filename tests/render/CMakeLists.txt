@@ -43,6 +43,15 @@ if(TARGET nusselt)
     -o ${_out}/keep.exr)
   render_cli_test(missing_obj 2 "missing_obj\\.xml:5: cannot open OBJ file" render
     ${_data}/missing_obj.xml -o ${_out}/keep.exr)
+  # damaged images for a bitmap texture: one line naming the file and what is wrong, exit 2
+  render_cli_test(truncated_png 2 "bad_image\\.xml:6: cannot read image '.*truncated\\.png': corrupt image"
+    render ${_data}/bad_image.xml -D img=truncated.png -o ${_out}/keep.exr)
+  render_cli_test(garbage_jpg 2 "bad_image\\.xml:6: cannot read image '.*garbage\\.jpg': not a supported image"
+    render ${_data}/bad_image.xml -D img=garbage.jpg -o ${_out}/keep.exr)
+  render_cli_test(truncated_exr 2 "bad_image\\.xml:6: .*truncated\\.exr: cannot read EXR"
+    render ${_data}/bad_image.xml -D img=truncated.exr -o ${_out}/keep.exr)
+  render_cli_test(truncated_hdr 2 "bad_image\\.xml:6: cannot read image '.*truncated\\.hdr': truncated image"
+    render ${_data}/bad_image.xml -D img=truncated.hdr -o ${_out}/keep.exr)
   render_cli_test(nan_param 2 "nan_param\\.xml:6: value 'nan' is NaN or infinite" render
     ${_data}/nan_param.xml -D radius=nan -o ${_out}/keep.exr)
   render_cli_test(undefined_var 2 "undefined_var\\.xml:5: undefined parameter '\\$r'" render

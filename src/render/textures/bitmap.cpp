@@ -27,6 +27,38 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
+// stb_image's HDR reader takes a missing byte for a zero: reading through callbacks shows
+// it asking for bytes after the end, which a complete file never makes it do.
+struct HdrReader {
+  const stbi_uc* data;
+  size_t size, pos = 0;
+  bool starved = false;
+  static int read(void* user, char* out, int n) {
+    auto* r = static_cast<HdrReader*>(user);
+    const size_t k = std::min(size_t(n), r->size - r->pos);
+    if (k == 0) r->starved = true;
+    std::copy(r->data + r->pos, r->data + r->pos + k, out);
+    r->pos += k;
+    return int(k);
+  }
+  static void skip(void* user, int n) {
+    auto* r = static_cast<HdrReader*>(user);
+    r->pos = std::min(r->size, size_t(std::max(0L, long(r->pos) + n)));
+  }
+  static int eof(void* user) {
+    auto* r = static_cast<HdrReader*>(user);
+    return r->pos >= r->size;
+  }
+};
+
+float* load_hdr(const stbi_uc* data, size_t len, int* w, int* h, int* ch, bool* truncated) {
+  HdrReader r{data, len};
+  const stbi_io_callbacks io{HdrReader::read, HdrReader::skip, HdrReader::eof};
+  float* px = stbi_loadf_from_callbacks(&io, &r, w, h, ch, 3);
+  *truncated = r.starved;
+  return px;
+}
+
 // PNG, JPEG, HDR (and what else stb_image reads): 8- and 16-bit data sRGB-decoded unless
 // raw, HDR as stored; grey images replicated, alpha dropped.
 void load_with_stb(Texture* t, const std::string& path, bool raw, const std::string& where) {
@@ -47,13 +79,15 @@ void load_with_stb(Texture* t, const std::string& path, bool raw, const std::str
   const bool hdr = stbi_is_hdr_from_memory(data, len);
   const bool wide = stbi_is_16_bit_from_memory(data, len);
   std::unique_ptr<void, void (*)(void*)> pixels(nullptr, stbi_image_free);
+  bool truncated = false;
   if (hdr)
-    pixels.reset(stbi_loadf_from_memory(data, len, &w, &h, &ch, 3));
+    pixels.reset(load_hdr(data, bytes.size(), &w, &h, &ch, &truncated));
   else if (wide)
     pixels.reset(stbi_load_16_from_memory(data, len, &w, &h, &ch, 3));
   else
     pixels.reset(stbi_load_from_memory(data, len, &w, &h, &ch, 3));
   if (!pixels) fail(std::string("corrupt image (") + stbi_failure_reason() + ")");
+  if (truncated) fail("truncated image");
   t->width = w, t->height = h;
   t->rgb.resize(size_t(w) * size_t(h) * 3);
   for (size_t i = 0; i < t->rgb.size(); ++i) {
