@@ -121,13 +121,22 @@ TEST(Checkerboard, Mitsubas_rule) {
   EXPECT_EQ(t.eval(-0.2, 0.3)[0], 0); // -0.2 is 0.8 in the repeated square
 }
 
-// A checkerboard (scaled by to_uv) on a diffuse rectangle under a constant environment of
-// radiance 1 seen from above: each pixel centre shows the texture at its point exactly
-// (cosine-weighted environment samples of a diffuse surface carry its albedo).
-TEST(Textured, DiffusePlaneShowsTheTexture) {
-  const std::string xml = R"(<scene version="3.0.0">
-  <integrator type="direct"/>
-  <sensor type="perspective">
+// The checker value that pixel (x, y) of the 24 x 16 view from (0, 0, 4) sees on the plane
+// z = 0 through a [-5, 5]^2 parametrisation ((x / 5 + 1) / 2, (y / 5 + 1) / 2), to_uv (3, 2);
+// false on a checker edge.
+bool checker_seen(int x, int y, const double c0[3], const double c1[3], double out[3]) {
+  const double tx = std::tan(20 * kPi / 180), ty = tx * 16 / 24;
+  const double px = 4 * (2 * (x + 0.5) / 24 - 1) * tx, py = 4 * (1 - 2 * (y + 0.5) / 16) * ty;
+  const double u = 3 * (px / 5 + 1) / 2, v = 2 * (py / 5 + 1) / 2;
+  const double fu = u - std::floor(u), fv = v - std::floor(v);
+  if (std::abs(fu - 0.5) < 1e-3 || std::abs(fv - 0.5) < 1e-3 || fu < 1e-3 || fv < 1e-3)
+    return false;
+  const bool first = (fu > 0.5) == (fv > 0.5);
+  for (int k = 0; k < 3; ++k) out[k] = first ? c0[k] : c1[k];
+  return true;
+}
+
+const char* kCamera = R"(<sensor type="perspective">
     <float name="fov" value="40"/>
     <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
     <sampler type="independent"><integer name="sample_count" value="1"/></sampler>
@@ -137,33 +146,62 @@ TEST(Textured, DiffusePlaneShowsTheTexture) {
   <texture type="checkerboard" id="checks">
     <rgb name="color0" value="0.8, 0.6, 0.4"/><rgb name="color1" value="0.1, 0.2, 0.3"/>
     <transform name="to_uv"><scale x="3" y="2"/></transform>
-  </texture>
-  <shape type="rectangle">
-    <transform name="to_world"><scale value="5"/></transform>
-    <bsdf type="diffuse"><ref name="reflectance" id="checks"/></bsdf>
-  </shape>
-  <emitter type="constant"/>
-</scene>)";
-  const auto scene = nr::load_scene_string(xml, "textured.xml");
+  </texture>)";
+
+void expect_checker_image(const std::string& body, const std::string& name) {
+  const std::string xml = std::string("<scene version=\"3.0.0\"><integrator type=\"direct\"/>") +
+                          kCamera + body + "</scene>";
+  const auto scene = nr::load_scene_string(xml, name, {}, ::testing::TempDir());
   nr::RenderOptions o;
   o.pixel_centers = true;
   const nr::Image im = nr::render(*scene, o).image;
-  const double tx = std::tan(20 * kPi / 180), ty = tx * 16 / 24;
+  const double c0[3] = {0.8, 0.6, 0.4}, c1[3] = {0.1, 0.2, 0.3};
   int checked = 0;
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 24; ++x) {
-      const double px = 4 * (2 * (x + 0.5) / 24 - 1) * tx, py = 4 * (1 - 2 * (y + 0.5) / 16) * ty;
-      const double u = 3 * (px / 5 + 1) / 2, v = 2 * (py / 5 + 1) / 2;
-      const double fu = u - std::floor(u), fv = v - std::floor(v);
-      if (std::abs(fu - 0.5) < 1e-3 || std::abs(fv - 0.5) < 1e-3 || fu < 1e-3 || fv < 1e-3)
-        continue; // on a checker edge
-      const bool c0 = (fu > 0.5) == (fv > 0.5);
-      const double e[3] = {c0 ? 0.8 : 0.1, c0 ? 0.6 : 0.2, c0 ? 0.4 : 0.3};
+      double e[3];
+      if (!checker_seen(x, y, c0, c1, e)) continue;
       for (int k = 0; k < 3; ++k)
-        EXPECT_NEAR(im.rgb[size_t(y * 24 + x) * 3 + size_t(k)], e[k], 1e-5) << x << "," << y;
+        EXPECT_NEAR(im.rgb[size_t(y * 24 + x) * 3 + size_t(k)], e[k], 1e-5)
+            << name << " " << x << "," << y;
       ++checked;
     }
-  EXPECT_GT(checked, 300);
+  EXPECT_GT(checked, 300) << name;
+}
+
+// A checkerboard on a diffuse rectangle under a constant environment of radiance 1 seen
+// from above: each pixel centre shows the texture at its point exactly (cosine-weighted
+// environment samples of a diffuse surface carry its albedo).
+TEST(Textured, DiffusePlaneShowsTheTexture) {
+  expect_checker_image(R"(<shape type="rectangle">
+    <transform name="to_world"><scale value="5"/></transform>
+    <bsdf type="diffuse"><ref name="reflectance" id="checks"/></bsdf></shape>
+  <emitter type="constant"/>)",
+                       "textured_plane.xml");
+}
+
+// The same texture as an area light's radiance, seen directly.
+TEST(Textured, AreaEmitterRadiance) {
+  expect_checker_image(R"(<shape type="rectangle">
+    <transform name="to_world"><scale value="5"/></transform>
+    <emitter type="area"><ref name="radiance" id="checks"/></emitter></shape>)",
+                       "textured_emitter.xml");
+}
+
+// An OBJ quad with the rectangle's uvs written as OBJ stores them (v up: Mitsuba flips v on
+// loading) shows the same image; its vertices are shared by the two triangles with uvs.
+TEST(Textured, ObjUvsAreFlippedAsMitsubas) {
+  std::FILE* f = std::fopen((::testing::TempDir() + "/nusselt_quad.obj").c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("v -5 -5 0\nv 5 -5 0\nv 5 5 0\nv -5 5 0\n"
+             "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n"
+             "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n",
+             f);
+  std::fclose(f);
+  expect_checker_image(R"(<shape type="obj"><string name="filename" value="nusselt_quad.obj"/>
+    <bsdf type="diffuse"><ref name="reflectance" id="checks"/></bsdf></shape>
+  <emitter type="constant"/>)",
+                       "textured_obj.xml");
 }
 
 } // namespace
