@@ -72,11 +72,7 @@ struct Textured {
 int add_bsdf(xml::Ctx& ctx, pugi::xml_node n, const Bsdf& b) {
   ctx.scene->bsdfs.push_back(b);
   const int idx = int(ctx.scene->bsdfs.size()) - 1;
-  const std::string id = ctx.attr(n, "id");
-  if (!id.empty()) {
-    if (ctx.bsdf_ids.count(id)) ctx.fail(n, "duplicate id '" + id + "'");
-    ctx.bsdf_ids[id] = idx;
-  }
+  register_id(ctx, n, &ctx.bsdf_ids, idx);
   return idx;
 }
 

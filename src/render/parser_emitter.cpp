@@ -33,16 +33,10 @@ bool parse_emitter_plugin(xml::Ctx& ctx, xml::Props& p, pugi::xml_node n, const 
   }
   if (type == "envmap") {
     e->kind = Emitter::Kind::envmap;
-    const pugi::xml_node fn = p.find("filename");
-    if (!fn) ctx.fail(n, "<emitter type=\"envmap\"> needs a 'filename' string");
-    const std::string name = ctx.attr(fn, "value");
-    const std::string path = ctx.resolve(name);
-    if (path.empty())
-      ctx.fail(fn, "cannot open image '" + name + "' (looked for " + ctx.searched(name) + ")");
     Texture t;
-    load_bitmap(&t, path, false, ctx.where(fn));
+    load_image_param(ctx, p, n, false, &t);
     if (t.width < 2 || t.height < 3)
-      ctx.fail(fn, "the environment map must be at least 2 x 3 pixels (as Mitsuba's)");
+      ctx.fail(n, "the environment map must be at least 2 x 3 pixels (as Mitsuba's)");
     ctx.scene->textures.push_back(std::move(t));
     e->texture = int(ctx.scene->textures.size()) - 1;
     e->scale = p.get_float("scale", 1);

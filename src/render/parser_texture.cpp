@@ -34,18 +34,12 @@ int parse_texture(xml::Ctx& ctx, pugi::xml_node n) {
   xml::Props p(ctx, n);
   Texture t;
   if (type == "bitmap") {
-    const pugi::xml_node fn = p.find("filename");
-    if (!fn) ctx.fail(n, "<texture type=\"bitmap\"> needs a 'filename' string");
-    const std::string name = ctx.attr(fn, "value");
-    const std::string path = ctx.resolve(name);
-    if (path.empty())
-      ctx.fail(fn, "cannot open image '" + name + "' (looked for " + ctx.searched(name) + ")");
     t.nearest = one_of(ctx, p, "filter_type", "bilinear", {"bilinear", "nearest"}) == "nearest";
     const std::string w = one_of(ctx, p, "wrap_mode", "repeat", {"repeat", "mirror", "clamp"});
     t.wrap = w == "repeat"   ? Texture::Wrap::repeat
              : w == "mirror" ? Texture::Wrap::mirror
                              : Texture::Wrap::clamp;
-    load_bitmap(&t, path, p.get_bool("raw", false), ctx.where(fn));
+    load_image_param(ctx, p, n, p.get_bool("raw", false), &t);
   } else if (type == "checkerboard") {
     t.kind = Texture::Kind::checkerboard;
     t.color0 = p.get_rgb("color0", Rgb(0.4));
@@ -57,12 +51,27 @@ int parse_texture(xml::Ctx& ctx, pugi::xml_node n) {
   p.finish({"format", "accel"});
   ctx.scene->textures.push_back(std::move(t));
   const int idx = int(ctx.scene->textures.size()) - 1;
-  const std::string id = ctx.attr(n, "id");
-  if (!id.empty()) {
-    if (ctx.texture_ids.count(id)) ctx.fail(n, "duplicate texture id '" + id + "'");
-    ctx.texture_ids[id] = idx;
-  }
+  register_id(ctx, n, &ctx.texture_ids, idx);
   return idx;
+}
+
+void register_id(const xml::Ctx& ctx, pugi::xml_node n, std::map<std::string, int>* ids, int idx) {
+  const std::string id = ctx.attr(n, "id");
+  if (id.empty()) return;
+  if (ids->count(id)) ctx.fail(n, "duplicate id '" + id + "'");
+  (*ids)[id] = idx;
+}
+
+void load_image_param(xml::Ctx& ctx, xml::Props& p, pugi::xml_node plugin, bool raw, Texture* t) {
+  const pugi::xml_node fn = p.find("filename");
+  if (!fn)
+    ctx.fail(plugin, std::string("<") + plugin.name() + " type=\"" + ctx.attr(plugin, "type") +
+                         "\"> needs a 'filename' string");
+  const std::string name = ctx.attr(fn, "value");
+  const std::string path = ctx.resolve(name);
+  if (path.empty())
+    ctx.fail(fn, "cannot open image '" + name + "' (looked for " + ctx.searched(name) + ")");
+  load_bitmap(t, path, raw, ctx.where(fn));
 }
 
 int texture_param(xml::Ctx& ctx, xml::Props& p, pugi::xml_node plugin, const std::string& name,

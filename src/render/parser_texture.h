@@ -1,6 +1,7 @@
 // The scene parser's textures (internal): <texture> -> Scene::textures, and the BSDF and
 // emitter parameters that may be one.
 #pragma once
+#include <map>
 #include <string>
 
 #include <pugixml.hpp>
@@ -8,6 +9,11 @@
 #include "parser_xml.h"
 
 namespace nusselt::render {
+
+// Records `n`'s id (if any) for index idx in *ids; a second use of an id is an error.
+void register_id(const xml::Ctx& ctx, pugi::xml_node n, std::map<std::string, int>* ids, int idx);
+// Reads the image that `plugin`'s 'filename' names (resolved as every file of the scene).
+void load_image_param(xml::Ctx& ctx, xml::Props& p, pugi::xml_node plugin, bool raw, Texture* t);
 
 // Parses a <texture> (registering its id) and returns its index in Scene::textures.
 int parse_texture(xml::Ctx& ctx, pugi::xml_node n);

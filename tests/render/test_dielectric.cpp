@@ -13,6 +13,7 @@
 
 #include <bsdf.h>
 #include <render.h>
+#include <scene.h>
 
 namespace nr = nusselt::render;
 
@@ -293,6 +294,52 @@ TEST(RoughDielectric, ReciprocityWithEtaSquared) {
     tested += fa > 0;
   }
   EXPECT_GT(tested, 500);
+}
+
+// ---- parsing: Mitsuba's defaults, names and errors ------------------------------------
+
+std::shared_ptr<const nr::Scene> scene_with(const std::string& bsdfs) {
+  return nr::load_scene_string("<scene version=\"3.0.0\">" + bsdfs + "</scene>", "d.xml");
+}
+
+std::string error_of(const std::string& bsdfs) {
+  try {
+    scene_with(bsdfs);
+  } catch (const nr::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DielectricParser, MitsubaDefaultsAndNames) {
+  const auto s = scene_with(R"(<bsdf type="dielectric"/>
+    <bsdf type="roughdielectric"><string name="int_ior" value="Water"/>
+      <float name="ext_ior" value="1.1"/><boolean name="sample_visible" value="false"/></bsdf>
+    <bsdf type="thindielectric"><rgb name="specular_transmittance" value="0.5"/></bsdf>)");
+  ASSERT_EQ(s->bsdfs.size(), 3u);
+  EXPECT_EQ(s->bsdfs[0].kind, nr::Bsdf::Kind::dielectric);
+  EXPECT_DOUBLE_EQ(s->bsdfs[0].ior, 1.5046 / 1.000277);
+  EXPECT_EQ(s->bsdfs[1].kind, nr::Bsdf::Kind::roughdielectric);
+  EXPECT_DOUBLE_EQ(s->bsdfs[1].ior, 1.333 / 1.1);
+  EXPECT_FALSE(s->bsdfs[1].ggx); // beckmann
+  EXPECT_DOUBLE_EQ(s->bsdfs[1].alpha, 0.1);
+  EXPECT_FALSE(s->bsdfs[1].sample_visible);
+  EXPECT_DOUBLE_EQ(s->bsdfs[2].specular_transmittance[1], 0.5);
+}
+
+TEST(DielectricParser, ErrorsNameTheProblem) {
+  EXPECT_NE(error_of(R"(<bsdf type="twosided">
+    <bsdf type="dielectric"/></bsdf>)")
+                .find("d.xml:2: <bsdf type=\"twosided\"> cannot wrap a transmissive BSDF"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"(<bsdf type="dielectric"><string name="int_ior" value="unobtainium"/>
+    </bsdf>)")
+                .find("unknown index of refraction 'unobtainium'"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"(<bsdf type="dielectric"><texture type="checkerboard" name="int_ior"/>
+    </bsdf>)")
+                .find("parameter 'int_ior' of <bsdf type=\"dielectric\"> cannot be a texture"),
+            std::string::npos);
 }
 
 // ---- a rendered slab ----------------------------------------------------------------------
