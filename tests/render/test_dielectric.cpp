@@ -15,6 +15,8 @@
 #include <render.h>
 #include <scene.h>
 
+#include "test_scenes.h"
+
 namespace nr = nusselt::render;
 
 namespace {
@@ -350,13 +352,8 @@ TEST(Dielectric, RenderedSlabTransmitsFresnelSeries) {
   const std::string xml = R"(<scene version="3.0.0">
   <integrator type="path"><integer name="max_depth" value="40"/>
     <integer name="rr_depth" value="100"/></integrator>
-  <sensor type="perspective">
-    <float name="fov" value="10"/>
-    <transform name="to_world"><lookat origin="0, 0, 10" target="0, 0, 0" up="0, 1, 0"/></transform>
-    <sampler type="independent"><integer name="sample_count" value="1024"/></sampler>
-    <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
-      <rfilter type="box"/></film>
-  </sensor>
+)" + nusselt_test::sensor_xml("0, 0, 10", "0, 1, 0", 10, 1024, 8, 8) +
+                          R"(
   <shape type="cube">
     <transform name="to_world"><scale value="3, 3, 0.2"/></transform>
     <bsdf type="dielectric"/>

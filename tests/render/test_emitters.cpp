@@ -9,22 +9,13 @@
 
 #include <render.h>
 
+#include "test_scenes.h"
+
 namespace nr = nusselt::render;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string sensor(const std::string& origin, const std::string& up, int spp, int w, int h) {
-  return R"(<sensor type="perspective"><float name="fov" value="40"/>
-    <transform name="to_world"><lookat origin=")" +
-         origin + R"(" target="0, 0, 0" up=")" + up + R"("/></transform>
-    <sampler type="independent"><integer name="sample_count" value=")" +
-         std::to_string(spp) + R"("/></sampler>
-    <film type="hdrfilm"><integer name="width" value=")" +
-         std::to_string(w) + R"("/><integer name="height" value=")" + std::to_string(h) +
-         R"("/><rfilter type="box"/></film></sensor>)";
-}
 
 double spot_falloff(double theta, double cutoff, double beam) {
   if (theta >= cutoff) return 0;
@@ -35,7 +26,7 @@ TEST(Spot, FalloffIsMitsubas) {
   const std::string xml = R"(<scene version="3.0.0">
   <integrator type="direct"><integer name="emitter_samples" value="1"/>
     <integer name="bsdf_samples" value="0"/></integrator>)" +
-                          sensor("0, 0, 4", "0, 1, 0", 1, 24, 16) + R"(
+                          nusselt_test::sensor_xml("0, 0, 4", "0, 1, 0", 40, 1, 24, 16) + R"(
   <shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
     <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.5, 0.3"/></bsdf></shape>
   <emitter type="spot"><rgb name="intensity" value="2, 3, 4"/>
@@ -107,7 +98,7 @@ TEST_P(Envmap, WhitePlaneIrradianceMatchesQuadrature) {
   <integrator type="direct"><integer name="emitter_samples" value=")" +
                           std::to_string(ne) + R"("/><integer name="bsdf_samples" value=")" +
                           std::to_string(nb) + R"("/></integrator>)" +
-                          sensor("0, 4, 0", "0, 0, 1", 256, 16, 16) + R"(
+                          nusselt_test::sensor_xml("0, 4, 0", "0, 0, 1", 40, 256, 16, 16) + R"(
   <shape type="rectangle">
     <transform name="to_world"><scale value="5"/><rotate x="1" angle="-90"/></transform>
     <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>

@@ -11,6 +11,8 @@
 #include <render.h>
 #include <textures/texture.h>
 
+#include "test_scenes.h"
+
 namespace nr = nusselt::render;
 
 namespace {
@@ -136,13 +138,7 @@ bool checker_seen(int x, int y, const double c0[3], const double c1[3], double o
   return true;
 }
 
-const char* kCamera = R"(<sensor type="perspective">
-    <float name="fov" value="40"/>
-    <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
-    <sampler type="independent"><integer name="sample_count" value="1"/></sampler>
-    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="16"/>
-      <rfilter type="box"/></film>
-  </sensor>
+const std::string kCamera = nusselt_test::sensor_xml("0, 0, 4", "0, 1, 0", 40, 1, 24, 16) + R"(
   <texture type="checkerboard" id="checks">
     <rgb name="color0" value="0.8, 0.6, 0.4"/><rgb name="color1" value="0.1, 0.2, 0.3"/>
     <transform name="to_uv"><scale x="3" y="2"/></transform>
