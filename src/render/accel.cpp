@@ -201,7 +201,6 @@ bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit) {
   hit->p = o + t * d;
   hit->n = n;
   hit->prim = int(prim);
-  hit->bary[0] = rh.hit.u, hit->bary[1] = rh.hit.v;
   return true;
 }
 

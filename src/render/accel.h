@@ -11,7 +11,6 @@ struct Hit {
   V3 p; // hit point
   V3 n; // geometric normal (after flip_normals): the emitting / front side
   int prim = 0;
-  float bary[2] = {0, 0}; // meshes: Embree's barycentrics of the hit (for surface_uv)
 };
 
 bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit);

@@ -87,7 +87,10 @@ public:
 
   Rgb radiance_at(const Hit& h, const V3& w) const override {
     if (!(dot(w, h.n) < 0)) return Rgb(0);
-    return texture_ ? textured(size_t(h.prim), h.bary[0], h.bary[1]) : Le_;
+    if (!texture_) return Le_;
+    double u, v;
+    surface_uv(shape_, h, &u, &v);
+    return texture_->eval(u, v);
   }
 
   double power() const override { return mean(Le_) * kPi * shape_.area; }

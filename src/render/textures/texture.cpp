@@ -39,9 +39,28 @@ void triangle_uv(const Shape& sh, size_t t, double b1, double b2, double* u, dou
   *v = b0 * a[1] + b1 * b[1] + b2 * c[1];
 }
 
+namespace {
+// Barycentrics (b1, b2) of p in triangle t, from p itself: only textured hits need them, so
+// the ray casts do not carry Embree's.
+void barycentrics(const Shape& sh, size_t t, V3 p, double* b1, double* b2) {
+  const V3 a = sh.positions[sh.indices[3 * t]];
+  const V3 e1 = sh.positions[sh.indices[3 * t + 1]] - a,
+           e2 = sh.positions[sh.indices[3 * t + 2]] - a;
+  const V3 q = p - a;
+  const double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2);
+  const double q1 = dot(q, e1), q2 = dot(q, e2), det = d11 * d22 - d12 * d12;
+  *b1 = det > 0 ? (d22 * q1 - d12 * q2) / det : 0;
+  *b2 = det > 0 ? (d11 * q2 - d12 * q1) / det : 0;
+}
+} // namespace
+
 void surface_uv(const Shape& sh, const Hit& h, double* u, double* v) {
-  if (sh.kind == Shape::Kind::mesh)
-    return triangle_uv(sh, size_t(h.prim), h.bary[0], h.bary[1], u, v);
+  if (sh.kind == Shape::Kind::mesh) {
+    if (sh.uvs.empty()) return (void)(*u = 0, *v = 0);
+    double b1, b2;
+    barycentrics(sh, size_t(h.prim), h.p, &b1, &b2);
+    return triangle_uv(sh, size_t(h.prim), b1, b2, u, v);
+  }
   const V3 l = (h.p - sh.center) / sh.radius;
   double phi = std::atan2(l.y, l.x);
   if (phi < 0) phi += 2 * kPi;
