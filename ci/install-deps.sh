@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build git pkg-config clang libclang-rt-14-dev clang-format
   libgtest-dev libgmock-dev libbenchmark-dev
-  libembree-dev libtbb-dev libopenexr-dev libstb-dev libpugixml-dev libtinyobjloader-dev
+  libembree-dev libtbb-dev libopenexr-dev libstb-dev libpugixml-dev libtinyobjloader-dev zlib1g-dev
   libcli11-dev nlohmann-json3-dev libboost-math-dev
   pybind11-dev python3 python3-dev python3-numpy python3-matplotlib python3-pytest
   chromium valgrind

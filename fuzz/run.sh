@@ -2,7 +2,7 @@
 # Build (if needed) and run every libFuzzer target for SECONDS each; print executions per
 # second and the findings. Exit 1 if any target crashed, timed out or ran out of memory.
 #
-#   fuzz/run.sh SECONDS [TARGET...]        (default: 60 s, all targets: fuzz_core fuzz_scene)
+#   fuzz/run.sh SECONDS [TARGET...]  (default: 60 s, all targets: fuzz_core fuzz_scene fuzz_mesh)
 #
 # Environment: NUSSELT_FUZZ_BUILD (build dir, default build-fuzz), JOBS (build/fuzz jobs, 2),
 # NUSSELT_FUZZ_IGNORE (fuzz_core: comma-separated selftest check names not to assert, e.g.
@@ -28,8 +28,9 @@ fi
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(fuzz_core)
-  # fuzz_scene exists only when the renderer (src/render) is configured.
+  # fuzz_scene and fuzz_mesh exist only when the renderer (src/render) is configured.
   [ -d "$build/fuzz/CMakeFiles/fuzz_scene.dir" ] && targets+=(fuzz_scene)
+  [ -d "$build/fuzz/CMakeFiles/fuzz_mesh.dir" ] && targets+=(fuzz_mesh)
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" > "$build/fuzz-build.log" 2>&1 ||
   { tail -40 "$build/fuzz-build.log"; exit 2; }
@@ -63,7 +64,7 @@ for t in "${targets[@]}"; do
     status=1
     # One line per distinct finding: the target's own message or the sanitizer summary.
     find "$work/artifacts" -type f -newer "$work/start" | head -100 | while read -r a; do
-      msg=$(timeout 30 "$bin" "$a" 2>&1 | grep -E '^(fuzz_core|fuzz_scene): |SUMMARY: ' | head -1 || true)
+      msg=$(timeout 30 "$bin" "$a" 2>&1 | grep -E '^(fuzz_core|fuzz_scene|fuzz_mesh): |SUMMARY: ' | head -1 || true)
       echo "${msg:-(no message: timeout or oom) $(basename "$a")}"
     done | sed -E 's/0x[0-9a-f]+/ADDR/g' | sort | uniq -c | sed 's/^/    /'
     echo "    reproduce: $bin $work/artifacts/<file>"

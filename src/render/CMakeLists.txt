@@ -1,10 +1,11 @@
 # nusselt_render: the Mitsuba-3-XML renderer behind `nusselt render` (Embree 3, TBB,
-# OpenEXR, pugixml, tinyobjloader, stb_image_write).
+# OpenEXR, pugixml, tinyobjloader, zlib, stb_image_write).
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(ZLIB REQUIRED)
 find_library(NUSSELT_STB_LIBRARY NAMES stb REQUIRED)
 find_path(NUSSELT_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 
@@ -19,10 +20,11 @@ add_library(nusselt_render STATIC
   render.cpp sampler.cpp camera.cpp integrator.cpp direct.cpp path.cpp
   lights/light.cpp lights/sphere.cpp lights/sun.cpp lights/mesh_area.cpp lights/point.cpp
   lights/constant.cpp
+  spectra/spectrum.cpp spectra/cie_tables.cpp shapes/ply.cpp shapes/serialized.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(nusselt_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${NUSSELT_STB_INCLUDE})
 target_link_libraries(nusselt_render
   PUBLIC nusselt::core nusselt::common
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR pugixml::pugixml tinyobjloader::tinyobjloader
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR pugixml::pugixml tinyobjloader::tinyobjloader ZLIB::ZLIB
           ${NUSSELT_STB_LIBRARY} nusselt_warnings)

@@ -97,6 +97,16 @@ RTCRay make_ray(V3 o, V3 d, double tmax) {
   return r;
 }
 
+// The vertex normals at barycentrics (u, v) (Embree's: p = (1-u-v) p0 + u p1 + v p2),
+// normalised; the geometric normal where they vanish.
+V3 shading_normal(const Shape& sh, unsigned prim, float u, float v, V3 n) {
+  const unsigned* ix = &sh.indices[3 * size_t(prim)];
+  const V3 s = (1.0 - u - v) * sh.normals[ix[0]] + double(u) * sh.normals[ix[1]] +
+               double(v) * sh.normals[ix[2]];
+  const double l = length(s);
+  return l > 0 ? s / l : n;
+}
+
 } // namespace
 
 double sphere_distance(const V3& c, double r, const V3& o, const V3& d) {
@@ -182,6 +192,7 @@ bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit) {
     hit->p = o + t * d;
     hit->n = normalize(hit->p - sh.center);
     if (sh.flip_normals) hit->n = -hit->n;
+    hit->ns = hit->n;
     hit->prim = 0;
     return true;
   }
@@ -200,6 +211,7 @@ bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit) {
   hit->t = t;
   hit->p = o + t * d;
   hit->n = n;
+  hit->ns = sh.normals.empty() ? n : shading_normal(sh, prim, rh.hit.u, rh.hit.v, n);
   hit->prim = int(prim);
   return true;
 }

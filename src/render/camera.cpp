@@ -5,20 +5,34 @@
 
 namespace nusselt::render {
 
-Camera::Camera(const Scene& s, int width, int height) : m(s.camera_to_world), w(width), h(height) {
-  origin = m.point(V3(0));
-  const double t = std::tan(s.fov * kPi / 360), aspect = double(w) / h;
+double focal_length_to_diagonal_fov(double mm) {
+  return 2 * std::atan(std::sqrt(36.0 * 36 + 24 * 24) / (2 * mm)) * 180 / kPi;
+}
+
+// Mitsuba's parse_fov: every axis converted to x through the film's aspect.
+double fov_x(const Scene& s, double aspect) {
   std::string axis = s.fov_axis;
-  if (axis == "smaller") axis = w <= h ? "x" : "y";
-  if (axis == "larger") axis = w >= h ? "x" : "y";
-  if (axis == "x") {
-    tx = t, ty = t / aspect;
-  } else if (axis == "y") {
-    ty = t, tx = t * aspect;
+  if (axis == "smaller") axis = aspect > 1 ? "y" : "x";
+  if (axis == "larger") axis = aspect > 1 ? "x" : "y";
+  const double t = std::tan(s.fov * kPi / 360);
+  double tx = t; // "x"
+  if (axis == "y") tx = t * aspect;
+  if (axis == "diagonal") tx = t / std::sqrt(1 + 1 / (aspect * aspect));
+  return 2 * std::atan(tx) * 180 / kPi;
+}
+
+Camera::Camera(const Scene& s, int width, int height, bool crop)
+    : m(s.camera_to_world), fw(width), fh(height), near_clip(s.near_clip),
+      ortho(s.sensor == SensorKind::orthographic) {
+  origin = m.point(V3(0));
+  forward = normalize(m.vector(V3(0, 0, 1)));
+  const double aspect = double(fw) / fh;
+  if (ortho) {
+    tx = 1, ty = 1 / aspect; // camera space [-1, 1] across the film's width
   } else {
-    const double diag = std::sqrt(double(w) * w + double(h) * h);
-    tx = t * w / diag, ty = t * h / diag;
+    tx = std::tan(fov_x(s, aspect) * kPi / 360), ty = tx / aspect;
   }
+  if (crop) cx = s.crop_x, cy = s.crop_y;
 }
 
 Vec2<double> filter_offset(FilterKind f, Vec2<double> u) {

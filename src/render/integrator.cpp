@@ -62,15 +62,16 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
   const Shape& shape = s_.shapes[size_t(h.shape)];
   if (shape.bsdf < 0) return false;
   const Bsdf& b = s_.bsdfs[size_t(shape.bsdf)];
-  const double c = -dot(d, h.n);
+  const double c = -dot(d, h.ns); // the side: the shading normal's, as in Mitsuba
   if (c == 0 || (!b.twosided && c < 0)) return false;
   Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
   sh.p = h.p;
-  sh.ns = c > 0 ? h.n : -h.n;
+  sh.ns = c > 0 ? h.ns : -h.ns;
   sh.frame = Basis(sh.ns);
   sh.bsdf = &b;
   const double eps = kOffset * std::max(max_comp(vmax(h.p, -h.p)), primitive_scale(s_, h));
-  sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
+  const V3 ng = dot(d, h.n) < 0 ? h.n : -h.n; // offset off the geometry, on the viewer's side
+  sh.sp = ShadingPoint{h.p + eps * ng, sh.ns, h.shape};
   sh.wi_local = sh.frame.to_local(-d);
   sh.wi_local.z = std::max(sh.wi_local.z, 1e-12);
   return true;

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "camera.h"
 #include "parser_bsdf.h"
 #include "parser_info.h"
 #include "parser_mesh.h"
@@ -79,13 +80,79 @@ void add_emitter(xml::Ctx& ctx, pugi::xml_node n, const Emitter& e) {
   sc.emitters.push_back(e);
 }
 
-void parse_shape(xml::Ctx& ctx, pugi::xml_node n) {
+std::string read_file(const std::string& path, bool* ok);
+
+// A mesh file named by the shape's `filename`, read by its format's reader.
+void add_mesh_file(xml::Ctx& ctx, pugi::xml_node n, xml::Props& p, const std::string& type,
+                   const Mat4& m, Shape* s) {
+  const pugi::xml_node fn = p.find("filename");
+  if (!fn) ctx.fail(n, "<shape type=\"" + type + "\"> needs a 'filename' string");
+  const std::string name = ctx.attr(fn, "value"), path = ctx.resolve(name);
+  const std::string what = type == "obj" ? "OBJ" : type == "ply" ? "PLY" : "serialized";
+  if (path.empty())
+    ctx.fail(fn, "cannot open " + what + " file '" + name + "' (looked for " +
+                     ctx.searched(name) + ")");
+  const bool face_normals = p.get_bool("face_normals", false);
+  MeshData d;
+  if (type == "obj") {
+    d = read_obj(path, ctx.where(fn));
+  } else {
+    bool ok = false;
+    const std::string bytes = read_file(path, &ok);
+    if (!ok) ctx.fail(fn, "cannot read " + what + " file '" + path + "'");
+    std::string err;
+    const int index = type == "serialized" ? p.get_int("shape_index", 0) : 0;
+    if (!(type == "ply" ? read_ply(bytes, &d, &err) : read_serialized(bytes, index, &d, &err)))
+      ctx.fail(fn, what + " file '" + path + "': " + err);
+  }
+  const size_t before = s->indices.size();
+  add_mesh(*s, m, d, face_normals);
+  // d.uvs: one per vertex of d, in the order add_mesh appends them to s->positions (the
+  // materials' Shape::uvs takes them here).
+  if (s->indices.size() == before) ctx.fail(fn, what + " file '" + path + "' has no triangles");
+}
+
+void parse_shape(xml::Ctx& ctx, pugi::xml_node n, const Mat4& outer);
+
+// <shape type="shapegroup" id>: its shapes are kept until an <shape type="instance"> with
+// <ref id> places them (flattened: each instance adds transformed copies).
+void parse_shapegroup(xml::Ctx& ctx, pugi::xml_node n) {
+  const std::string id = ctx.attr(n, "id");
+  if (id.empty()) ctx.fail(n, "a shapegroup needs an 'id'");
+  xml::check_children(ctx, n, {"shape"});
+  xml::Props p(ctx, n);
+  p.finish();
+  for (pugi::xml_node c : n.children("shape"))
+    if (ctx.attr(c, "type") == "shapegroup" || ctx.attr(c, "type") == "instance")
+      ctx.fail(c, "a shapegroup cannot hold shapegroups or instances");
+  ctx.shapegroups[id] = n;
+}
+
+void parse_instance(xml::Ctx& ctx, pugi::xml_node n, const Mat4& outer) {
+  xml::check_children(ctx, n, {"ref"});
+  xml::Props p(ctx, n);
+  const Mat4 m = outer * p.get_transform("to_world").value_or(Mat4());
+  p.finish();
+  int refs = 0;
+  for (pugi::xml_node r : n.children("ref")) {
+    ++refs;
+    const auto g = ctx.shapegroups.find(ctx.attr(r, "id"));
+    if (g == ctx.shapegroups.end())
+      ctx.fail(r, "no shapegroup with id '" + ctx.attr(r, "id") + "' (declare it first)");
+    for (pugi::xml_node c : g->second.children("shape")) parse_shape(ctx, c, m);
+  }
+  if (refs != 1) ctx.fail(n, "an instance needs exactly one <ref id=\"...\"/> to a shapegroup");
+}
+
+void parse_shape(xml::Ctx& ctx, pugi::xml_node n, const Mat4& outer) {
   const std::string type = ctx.attr(n, "type");
+  if (type == "shapegroup") return parse_shapegroup(ctx, n);
+  if (type == "instance") return parse_instance(ctx, n, outer);
   xml::check_children(ctx, n, {"bsdf", "ref", "emitter"});
   xml::Props p(ctx, n);
   Shape s;
   s.where = ctx.where(n);
-  const Mat4 m = p.get_transform("to_world").value_or(Mat4());
+  const Mat4 m = outer * p.get_transform("to_world").value_or(Mat4());
   if (type == "sphere") {
     s.kind = Shape::Kind::sphere;
     const V3 c = p.get_point("center").value_or(V3(0));
@@ -105,21 +172,19 @@ void parse_shape(xml::Ctx& ctx, pugi::xml_node n) {
     add_disk(s, m);
   } else if (type == "cube") {
     add_cube(s, m);
-  } else if (type == "obj") {
-    const pugi::xml_node fn = p.find("filename");
-    if (!fn) ctx.fail(n, "<shape type=\"obj\"> needs a 'filename' string");
-    const std::string name = ctx.attr(fn, "value");
-    const std::string path = ctx.resolve(name);
-    if (path.empty())
-      ctx.fail(fn, "cannot open OBJ file '" + name + "' (looked for " + ctx.searched(name) + ")");
-    add_obj(s, m, path, ctx.where(fn));
+  } else if (type == "obj" || type == "ply" || type == "serialized") {
+    if (!(std::abs(m.det3()) > 0)) ctx.fail(n, "degenerate to_world transform");
+    add_mesh_file(ctx, n, p, type, m, &s);
   } else {
     ctx.fail(n, "unknown shape plugin \"" + type +
-                    "\" (supported: sphere, obj, rectangle, cube, disk)");
+                    "\" (supported: sphere, obj, ply, serialized, rectangle, cube, disk, "
+                    "shapegroup, instance)");
   }
   s.flip_normals = p.get_bool("flip_normals", false);
-  if (s.flip_normals)
+  if (s.flip_normals) {
     for (V3& fnrm : s.face_normals) fnrm = -fnrm;
+    for (V3& vn : s.normals) vn = -vn;
+  }
   for (const V3& q : s.positions)
     if (!finite(q)) ctx.fail(n, "shape has non-finite coordinates (check to_world)");
 
@@ -151,70 +216,135 @@ void parse_shape(xml::Ctx& ctx, pugi::xml_node n) {
   if (sh.emitter >= 0 && sh.kind == Shape::Kind::mesh) compute_area_cdf(sh);
 }
 
+// Mitsuba's field of view: `fov` along `fov_axis` (default x), or `focal_length` (default
+// "50mm") on 35 mm film, which is a diagonal field of view.
+void parse_fov(xml::Ctx& ctx, pugi::xml_node n, xml::Props& p) {
+  Scene& sc = *ctx.scene;
+  const pugi::xml_node fl = p.find("focal_length");
+  if (fl && p.has("fov")) ctx.fail(n, "give either 'fov' or 'focal_length', not both");
+  if (p.has("fov")) {
+    sc.fov = p.get_float("fov", 0);
+    if (!(sc.fov > 0 && sc.fov < 180)) ctx.fail(n, "'fov' must be in (0, 180) degrees");
+    const pugi::xml_node fa = p.find("fov_axis");
+    sc.fov_axis = fa ? ctx.attr(fa, "value") : "x";
+    if (sc.fov_axis != "x" && sc.fov_axis != "y" && sc.fov_axis != "diagonal" &&
+        sc.fov_axis != "smaller" && sc.fov_axis != "larger")
+      ctx.fail(fa, "unknown fov_axis '" + sc.fov_axis + "' (x, y, diagonal, smaller, larger)");
+    return;
+  }
+  std::string f = fl ? ctx.attr(fl, "value") : "50mm";
+  if (f.size() > 2 && f.compare(f.size() - 2, 2, "mm") == 0) f.resize(f.size() - 2);
+  const double mm = ctx.number(fl ? fl : n, f);
+  if (!(mm > 0)) ctx.fail(fl, "'focal_length' must be positive (e.g. \"50mm\")");
+  if (p.has("fov_axis")) p.find("fov_axis"), ctx.warn(n, "fov_axis is ignored with a focal length");
+  sc.fov = focal_length_to_diagonal_fov(mm);
+  sc.fov_axis = "diagonal";
+}
+
+void parse_film(xml::Ctx& ctx, pugi::xml_node f) {
+  Scene& sc = *ctx.scene;
+  const std::string ft = ctx.attr(f, "type");
+  if (ft != "hdrfilm") ctx.fail(f, "unknown film plugin \"" + ft + "\" (supported: hdrfilm)");
+  xml::check_children(ctx, f, {"rfilter"});
+  xml::Props fp(ctx, f);
+  sc.width = fp.get_int("width", 768);
+  sc.height = fp.get_int("height", 576);
+  if (sc.width < 1 || sc.height < 1 || sc.width > 65536 || sc.height > 65536)
+    ctx.fail(f, "film size out of range");
+  sc.crop_x = fp.get_int("crop_offset_x", 0);
+  sc.crop_y = fp.get_int("crop_offset_y", 0);
+  sc.crop_width = fp.get_int("crop_width", sc.width);
+  sc.crop_height = fp.get_int("crop_height", sc.height);
+  if (sc.crop_x < 0 || sc.crop_y < 0 || sc.crop_width < 1 || sc.crop_height < 1 ||
+      sc.crop_x + sc.crop_width > sc.width || sc.crop_y + sc.crop_height > sc.height)
+    ctx.fail(f, "the crop window (crop_offset_x/y, crop_width/height) must lie inside the film");
+  fp.finish();
+  for (pugi::xml_node r : f.children("rfilter")) {
+    const std::string rt = ctx.attr(r, "type");
+    if (rt == "box")
+      sc.filter = FilterKind::box;
+    else if (rt == "tent")
+      sc.filter = FilterKind::tent;
+    else if (rt == "gaussian")
+      sc.filter = FilterKind::gaussian;
+    else
+      ctx.fail(r, "unknown rfilter plugin \"" + rt + "\" (supported: box, tent, gaussian)");
+    xml::check_children(ctx, r, {});
+    xml::Props rp(ctx, r);
+    rp.finish({"radius"});
+  }
+}
+
+// Samplers: ours are independent, stratified and Owen-scrambled Sobol; Mitsuba's
+// multijitter, ldsampler and orthogonal (stratified low-discrepancy sets) map onto Sobol.
+void parse_sampler(xml::Ctx& ctx, pugi::xml_node s) {
+  Scene& sc = *ctx.scene;
+  const std::string st = ctx.attr(s, "type");
+  if (st == "independent")
+    sc.sampler = SamplerKind::independent;
+  else if (st == "stratified")
+    sc.sampler = SamplerKind::stratified;
+  else if (st == "multijitter" || st == "ldsampler" || st == "orthogonal")
+    sc.sampler = SamplerKind::sobol;
+  else
+    ctx.fail(s, "unknown sampler plugin \"" + st +
+                    "\" (supported: independent, stratified, multijitter, ldsampler, orthogonal)");
+  xml::check_children(ctx, s, {});
+  xml::Props sp(ctx, s);
+  sc.spp = sp.get_int("sample_count", 4);
+  if (sc.spp < 1) ctx.fail(s, "'sample_count' must be at least 1");
+  sc.sampler_seed = uint64_t(sp.get_int("seed", 0));
+  sp.finish({"strength", "dimension"});
+}
+
 void parse_sensor(xml::Ctx& ctx, pugi::xml_node n) {
   Scene& sc = *ctx.scene;
   const std::string type = ctx.attr(n, "type");
-  if (type != "perspective")
-    ctx.fail(n, "unknown sensor plugin \"" + type + "\" (supported: perspective)");
+  if (type == "perspective")
+    sc.sensor = SensorKind::perspective;
+  else if (type == "orthographic")
+    sc.sensor = SensorKind::orthographic;
+  else
+    ctx.fail(n, "unknown sensor plugin \"" + type + "\" (supported: perspective, orthographic)");
   xml::check_children(ctx, n, {"film", "sampler"});
   xml::Props p(ctx, n);
   sc.camera_to_world = p.get_transform("to_world").value_or(Mat4());
-  sc.fov = p.get_float("fov", 39.3077);
-  if (!(sc.fov > 0 && sc.fov < 180)) ctx.fail(n, "'fov' must be in (0, 180) degrees");
-  const pugi::xml_node fa = p.find("fov_axis");
-  sc.fov_axis = fa ? ctx.attr(fa, "value") : "x";
-  if (sc.fov_axis != "x" && sc.fov_axis != "y" && sc.fov_axis != "diagonal" &&
-      sc.fov_axis != "smaller" && sc.fov_axis != "larger")
-    ctx.fail(fa, "unknown fov_axis '" + sc.fov_axis + "'");
+  if (!(std::abs(sc.camera_to_world.det3()) > 0)) ctx.fail(n, "degenerate sensor to_world");
+  if (sc.sensor == SensorKind::perspective) parse_fov(ctx, n, p);
+  sc.near_clip = p.get_float("near_clip", 1e-2);
+  sc.far_clip = p.get_float("far_clip", 1e4);
+  if (!(sc.near_clip > 0)) ctx.fail(n, "'near_clip' must be positive");
+  if (!(sc.far_clip > sc.near_clip)) ctx.fail(n, "'far_clip' must exceed 'near_clip'");
   p.finish();
-  for (pugi::xml_node f : n.children("film")) {
-    const std::string ft = ctx.attr(f, "type");
-    if (ft != "hdrfilm") ctx.fail(f, "unknown film plugin \"" + ft + "\" (supported: hdrfilm)");
-    xml::check_children(ctx, f, {"rfilter"});
-    xml::Props fp(ctx, f);
-    sc.width = fp.get_int("width", 768);
-    sc.height = fp.get_int("height", 576);
-    if (sc.width < 1 || sc.height < 1 || sc.width > 65536 || sc.height > 65536)
-      ctx.fail(f, "film size out of range");
-    fp.finish();
-    for (pugi::xml_node r : f.children("rfilter")) {
-      const std::string rt = ctx.attr(r, "type");
-      if (rt == "box")
-        sc.filter = FilterKind::box;
-      else if (rt == "tent")
-        sc.filter = FilterKind::tent;
-      else if (rt == "gaussian")
-        sc.filter = FilterKind::gaussian;
-      else
-        ctx.fail(r, "unknown rfilter plugin \"" + rt + "\" (supported: box, tent, gaussian)");
-      xml::check_children(ctx, r, {});
-      xml::Props rp(ctx, r);
-      rp.finish({"radius"});
-    }
-  }
-  for (pugi::xml_node s : n.children("sampler")) {
-    const std::string st = ctx.attr(s, "type");
-    if (st == "independent")
-      sc.sampler = SamplerKind::independent;
-    else if (st == "stratified")
-      sc.sampler = SamplerKind::stratified;
-    else if (st == "multijitter" || st == "ldsampler" || st == "orthogonal")
-      sc.sampler = SamplerKind::sobol;
+  for (pugi::xml_node f : n.children("film")) parse_film(ctx, f);
+  for (pugi::xml_node s : n.children("sampler")) parse_sampler(ctx, s);
+}
+
+void parse_integrator(xml::Ctx& ctx, pugi::xml_node n);
+
+// `moment` (Mitsuba's integrator of the first and second moments of a nested one's
+// estimates) renders its first nested integrator; the others are ignored with a warning.
+void parse_moment(xml::Ctx& ctx, pugi::xml_node n) {
+  xml::check_children(ctx, n, {"integrator"});
+  xml::Props p(ctx, n);
+  p.finish();
+  pugi::xml_node first;
+  for (pugi::xml_node c : n.children("integrator")) {
+    if (!first)
+      first = c;
     else
-      ctx.fail(s, "unknown sampler plugin \"" + st +
-                      "\" (supported: independent, stratified, multijitter, ldsampler)");
-    xml::check_children(ctx, s, {});
-    xml::Props sp(ctx, s);
-    sc.spp = sp.get_int("sample_count", 4);
-    if (sc.spp < 1) ctx.fail(s, "'sample_count' must be at least 1");
-    sc.sampler_seed = uint64_t(sp.get_int("seed", 0));
-    sp.finish();
+      ctx.warn(c, "<integrator type=\"moment\">: only the first nested integrator is rendered");
   }
+  if (!first) ctx.fail(n, "<integrator type=\"moment\"> needs a nested <integrator>");
+  ctx.warn(n, "<integrator type=\"moment\">: rendering its nested integrator \"" +
+                  ctx.attr(first, "type") + "\" (no second moment)");
+  parse_integrator(ctx, first);
 }
 
 void parse_integrator(xml::Ctx& ctx, pugi::xml_node n) {
   Scene& sc = *ctx.scene;
   const std::string type = ctx.attr(n, "type");
+  if (type == "moment") return parse_moment(ctx, n);
   xml::check_children(ctx, n, {});
   xml::Props p(ctx, n);
   if (type == "direct") {
@@ -226,9 +356,12 @@ void parse_integrator(xml::Ctx& ctx, pugi::xml_node n) {
   } else if (type == "path") {
     sc.max_depth = p.get_int("max_depth", -1);
     sc.rr_depth = p.get_int("rr_depth", 5);
-    if (sc.max_depth < -1) ctx.fail(n, "'max_depth' must be -1 or non-negative");
+    if (sc.max_depth < -1) ctx.fail(n, "'max_depth' must be -1 (infinite) or non-negative");
+    if (sc.rr_depth < 1) ctx.fail(n, "'rr_depth' must be at least 1");
   } else {
-    ctx.fail(n, "unknown integrator plugin \"" + type + "\" (supported: direct, path)");
+    ctx.fail(n, "unknown integrator plugin \"" + type +
+                    "\" (supported: direct, path, moment; no volumetric, bidirectional, "
+                    "differentiable or AOV integrators)");
   }
   sc.integrator = type;
   sc.hide_emitters = p.get_bool("hide_emitters", false);
@@ -333,7 +466,7 @@ void parse_children(xml::Ctx& ctx, pugi::xml_node root, int depth) {
     } else if (tag == "bsdf") {
       parse_bsdf(ctx, c);
     } else if (tag == "shape") {
-      parse_shape(ctx, c);
+      parse_shape(ctx, c, Mat4());
     } else if (tag == "emitter") {
       add_emitter(ctx, c, parse_emitter(ctx, c, -1));
     } else if (tag == "sensor") {
@@ -409,7 +542,7 @@ const char* filter_name(const Scene& s) {
 
 SceneInfo scene_info(const Scene& s) {
   SceneInfo i;
-  i.width = s.width, i.height = s.height, i.spp = s.spp, i.sampler = s.sampler;
+  i.width = s.crop_width, i.height = s.crop_height, i.spp = s.spp, i.sampler = s.sampler;
   i.light_sampling = s.light_sampling;
   i.light_selection = s.light_selection;
   i.integrator = s.integrator;

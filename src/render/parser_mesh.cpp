@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <tuple>
 
 #include <tiny_obj_loader.h>
 
@@ -57,7 +59,28 @@ void add_cube(Shape& s, const Mat4& m) {
   add_mesh_triangles(s, m, pos, idx);
 }
 
-void add_obj(Shape& s, const Mat4& m, const std::string& path, const std::string& where) {
+// Normals transform by the inverse transpose: (n.x (b x c) + n.y (c x a) + n.z (a x b)) / det
+// for the columns a, b, c of m.
+static V3 transform_normal(const Mat4& m, V3 n) {
+  const V3 a = m.vector({1, 0, 0}), b = m.vector({0, 1, 0}), c = m.vector({0, 0, 1});
+  const V3 r = (n.x * cross(b, c) + n.y * cross(c, a) + n.z * cross(a, b)) / m.det3();
+  const double l = length(r);
+  return l > 0 ? r / l : V3(0); // 0: the hit falls back to the geometric normal
+}
+
+void add_mesh(Shape& s, const Mat4& m, const MeshData& d, bool face_normals) {
+  const size_t base = s.positions.size();
+  add_mesh_triangles(s, m, d.positions, d.indices);
+  const bool smooth = !face_normals && !d.normals.empty();
+  if (!smooth && s.normals.empty()) return;
+  s.normals.resize(base, V3(0)); // earlier meshes of the shape without normals: flat
+  for (size_t i = 0; i < d.positions.size(); ++i)
+    s.normals.push_back(smooth ? transform_normal(m, d.normals[i]) : V3(0));
+}
+
+// OBJ through tinyobjloader; with normals or UVs, each distinct (position, normal, UV)
+// triple becomes a vertex (as Mitsuba's OBJ loader does).
+MeshData read_obj(const std::string& path, const std::string& where) {
   const auto fail = [&](const std::string& msg) { throw SceneError(where + ": " + msg); };
   {
     std::ifstream probe(path);
@@ -72,22 +95,40 @@ void add_obj(Shape& s, const Mat4& m, const std::string& path, const std::string
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
     fail("cannot read OBJ file '" + path + "': " + err);
   }
-  const auto& attrib = reader.GetAttrib();
-  std::vector<V3> pos;
-  for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
-    pos.push_back({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
-  for (const V3& q : pos)
-    if (!finite(q)) fail("OBJ file '" + path + "' has a non-finite vertex");
-  std::vector<unsigned> idx;
+  const auto& at = reader.GetAttrib();
+  const size_t nv = at.vertices.size() / 3, nn = at.normals.size() / 3,
+               nt = at.texcoords.size() / 2;
+  MeshData d;
+  std::map<std::tuple<int, int, int>, unsigned> ids;
   for (const auto& sh : reader.GetShapes())
     for (const auto& ix : sh.mesh.indices) {
-      if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= pos.size())
+      if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= nv)
         fail("OBJ file '" + path + "' has an invalid vertex index");
-      idx.push_back(unsigned(ix.vertex_index));
+      const int vn = ix.normal_index >= 0 && size_t(ix.normal_index) < nn ? ix.normal_index : -1;
+      const int vt =
+          ix.texcoord_index >= 0 && size_t(ix.texcoord_index) < nt ? ix.texcoord_index : -1;
+      const auto key = std::make_tuple(ix.vertex_index, vn, vt);
+      auto it = ids.find(key);
+      if (it == ids.end()) {
+        it = ids.emplace(key, unsigned(d.positions.size())).first;
+        const size_t v = size_t(ix.vertex_index);
+        d.positions.push_back({at.vertices[3 * v], at.vertices[3 * v + 1], at.vertices[3 * v + 2]});
+        const size_t n = size_t(std::max(vn, 0)), u = size_t(std::max(vt, 0));
+        d.normals.push_back(vn < 0 ? V3(0)
+                                   : V3(at.normals[3 * n], at.normals[3 * n + 1],
+                                        at.normals[3 * n + 2]));
+        d.uvs.push_back(vt < 0 ? Vec2<double>{0, 0}
+                               : Vec2<double>{at.texcoords[2 * u], at.texcoords[2 * u + 1]});
+      }
+      d.indices.push_back(it->second);
     }
-  const size_t before = s.indices.size();
-  add_mesh_triangles(s, m, pos, idx);
-  if (s.indices.size() == before) fail("OBJ file '" + path + "' has no triangles");
+  if (nn == 0) d.normals.clear();
+  if (nt == 0) d.uvs.clear();
+  for (const V3& q : d.positions)
+    if (!finite(q)) fail("OBJ file '" + path + "' has a non-finite vertex");
+  for (const V3& q : d.normals)
+    if (!finite(q)) fail("OBJ file '" + path + "' has a non-finite normal");
+  return d;
 }
 
 void compute_area_cdf(Shape& sh) {

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace nusselt::render::xml {
 namespace {
@@ -264,10 +266,67 @@ Rgb Props::get_rgb(const std::string& name, Rgb dflt) {
   const pugi::xml_node n = find(name);
   if (!n) return dflt;
   expect(n, {"rgb", "spectrum", "float"});
+  if (std::string(n.name()) == "spectrum") return spectrum(n, name);
   const auto v = ctx_.numbers(n, value(n));
   if (v.size() == 1) return Rgb(v[0]);
   if (v.size() == 3) return {v[0], v[1], v[2]};
   ctx_.fail(n, "'" + name + "' needs 1 or 3 numbers");
+}
+// <spectrum>: a single value, wavelength:value pairs, an .spd file or a blackbody, converted
+// as Mitsuba's RGB variants do: by the parameter's role (an emitter's, an unbounded one's
+// like eta, or a reflectance).
+Rgb Props::spectrum(pugi::xml_node n, const std::string& name) {
+  namespace sp = spectra;
+  const bool unbounded = name == "eta" || name == "k" || name == "int_ior" ||
+                         name == "ext_ior" || name == "sigma_t";
+  const sp::Role role = unbounded                                 ? sp::Role::unbounded
+                        : std::string(plugin_.name()) == "emitter" ? sp::Role::emission
+                                                                   : sp::Role::reflectance;
+  if (ctx_.has(n, "type")) return blackbody(n, role);
+  const bool has_value = ctx_.has(n, "value"), has_file = ctx_.has(n, "filename");
+  if (has_value == has_file)
+    ctx_.fail(n, "<spectrum> needs exactly one of 'value' and 'filename'");
+  sp::Tabulated tab;
+  std::string err;
+  if (has_value) {
+    const std::string text = ctx_.attr(n, "value");
+    if (text.find(':') == std::string::npos) {
+      const auto v = ctx_.numbers(n, text);
+      if (v.size() != 1)
+        ctx_.fail(n, "<spectrum> value needs one number or wavelength:value pairs (use <rgb> "
+                     "for three numbers)");
+      return sp::uniform_to_srgb(v[0], role);
+    }
+    if (!sp::parse_pairs(text, &tab, &err)) ctx_.fail(n, "<spectrum name=\"" + name + "\">: " + err);
+  } else {
+    const std::string file = ctx_.attr(n, "filename"), path = ctx_.resolve(file);
+    if (path.empty())
+      ctx_.fail(n, "cannot open spectrum file '" + file + "' (looked for " + ctx_.searched(file) +
+                       ")");
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    if (!f || !sp::parse_spd(ss.str(), &tab, &err))
+      ctx_.fail(n, "spectrum file '" + path + "': " + (err.empty() ? "cannot read" : err));
+  }
+  bool clamped = false;
+  const Rgb c = sp::tabulated_to_srgb(tab, role, &clamped);
+  if (clamped) ctx_.warn(n, "spectrum '" + name + "' is out of the sRGB gamut; clamped");
+  return c;
+}
+Rgb Props::blackbody(pugi::xml_node n, spectra::Role role) {
+  if (ctx_.attr(n, "type") != "blackbody")
+    ctx_.fail(n, "unknown spectrum plugin \"" + ctx_.attr(n, "type") + "\" (supported: blackbody)");
+  if (role != spectra::Role::emission)
+    ctx_.fail(n, "a blackbody spectrum is an emission spectrum: use it inside an <emitter>");
+  check_children(ctx_, n, {});
+  Props bp(ctx_, n);
+  const pugi::xml_node tn = bp.find("temperature");
+  if (!tn) ctx_.fail(n, "<spectrum type=\"blackbody\"> needs a 'temperature' (kelvin)");
+  const double kelvin = bp.get_float("temperature", 0);
+  if (!(kelvin > 0 && kelvin < 1e6)) ctx_.fail(tn, "'temperature' must be in (0, 1e6) kelvin");
+  bp.finish();
+  return spectra::blackbody_srgb(kelvin);
 }
 std::optional<V3> Props::get_point(const std::string& name) {
   const pugi::xml_node n = find(name);

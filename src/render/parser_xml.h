@@ -12,6 +12,7 @@
 #include <pugixml.hpp>
 
 #include "scene.h"
+#include "spectra/spectrum.h"
 
 namespace nusselt::render::xml {
 
@@ -32,6 +33,7 @@ struct Ctx {
   mutable std::map<std::string, bool> defines;
   Scene* scene = nullptr;
   std::map<std::string, int> bsdf_ids;
+  std::map<std::string, pugi::xml_node> shapegroups; // id -> <shape type="shapegroup">
 
   // Parses `text` as a new source; malformed XML is reported at `file`:line.
   Source& add_source(const std::string& text, const std::string& file, const std::string& dir);
@@ -87,6 +89,8 @@ private:
     bool used;
   };
   std::string value(pugi::xml_node n);
+  Rgb spectrum(pugi::xml_node n, const std::string& name);
+  Rgb blackbody(pugi::xml_node n, spectra::Role role);
   void expect(pugi::xml_node n, std::initializer_list<const char*> tags);
   const Ctx& ctx_;
   pugi::xml_node plugin_;

@@ -9,6 +9,7 @@ namespace nusselt::render {
 Rgb Integrator::path(V3 o, V3 d, Sampler& smp, Workspace& ws) const {
   Rgb L(0), beta(1);
   const int max_depth = s_.max_depth;
+  if (max_depth == 0) return L; // Mitsuba: not even the emitters seen directly
   // The previous vertex and its light set-ups: the MIS pdfs of what its BSDF sample hits.
   Shading prev;
   LightCache* prev_cache = nullptr;

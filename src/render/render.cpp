@@ -58,8 +58,11 @@ bool parse_sampler(const std::string& s, SamplerKind* out) {
 }
 
 RenderResult render(const Scene& scene, const RenderOptions& opt) {
-  const int W = opt.width > 0 ? opt.width : scene.width;
-  const int H = opt.height > 0 ? opt.height : scene.height;
+  // The image is the film's crop window; a size on the command line replaces both (the
+  // film is then the image).
+  const bool crop = opt.width <= 0 && opt.height <= 0;
+  const int W = opt.width > 0 ? opt.width : scene.crop_width;
+  const int H = opt.height > 0 ? opt.height : scene.crop_height;
   const int spp = opt.spp > 0 ? opt.spp : scene.spp;
   const SamplerKind kind = opt.sampler.value_or(scene.sampler);
   const LightSelection selection = opt.light_selection ? *opt.light_selection
@@ -67,7 +70,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
                                        ? *scene.light_selection
                                        : default_light_selection(opt.light_sampling);
   const Integrator integ(scene, opt.light_sampling, selection, opt.passes);
-  const Camera cam(scene, W, H);
+  const Camera cam(scene, crop ? scene.width : W, crop ? scene.height : H, crop);
   const bool path = scene.integrator == "path";
   const uint64_t seed = mix64(opt.seed ^ mix64(scene.sampler_seed + 0x51ed2701ULL));
 
@@ -105,18 +108,20 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
               const Vec2<double> u = smp.next2d();
               const Vec2<double> off =
                   opt.pixel_centers ? Vec2<double>{0, 0} : filter_offset(scene.filter, u);
-              const V3 d = cam.direction(x + 0.5 + off.x, y + 0.5 + off.y);
-              Rgb L =
-                  path ? integ.path(cam.origin, d, smp, ws) : integ.direct(cam.origin, d, smp, ws);
+              V3 o, d;
+              cam.ray(x + 0.5 + off.x, y + 0.5 + off.y, &o, &d);
+              Rgb L = path ? integ.path(o, d, smp, ws) : integ.direct(o, d, smp, ws);
               if (!finite(L)) L = Rgb(0);
               sum += L;
             }
             sum = sum / double(spp);
             float* px = &res.image.rgb[3 * pix];
             px[0] = float(sum.x), px[1] = float(sum.y), px[2] = float(sum.z);
-            if (opt.passes)
-              res.pixel_class[pix] =
-                  integ.classify(cam.origin, cam.direction(x + 0.5, y + 0.5), ws);
+            if (opt.passes) {
+              V3 o, d;
+              cam.ray(x + 0.5, y + 0.5, &o, &d);
+              res.pixel_class[pix] = integ.classify(o, d, ws);
+            }
           }
         progress.advance(1);
       }

@@ -3,9 +3,11 @@ if(NOT TARGET nusselt_render)
   return()
 endif()
 
-add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp)
+find_package(ZLIB REQUIRED) # the serialized-mesh tests write their files
+add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp
+  test_spectra_sensors.cpp test_meshes.cpp)
 target_link_libraries(nusselt_render_tests PRIVATE nusselt_render nusselt::core nusselt::common
-  GTest::gtest_main nusselt_warnings)
+  ZLIB::ZLIB GTest::gtest_main nusselt_warnings)
 target_compile_definitions(nusselt_render_tests PRIVATE
   NUSSELT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   NUSSELT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
