@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -299,6 +300,7 @@ void parse_sampler(xml::Ctx& ctx, pugi::xml_node s) {
 
 void parse_sensor(xml::Ctx& ctx, pugi::xml_node n) {
   Scene& sc = *ctx.scene;
+  if (++ctx.sensors > 1) ctx.warn(n, "more than one sensor: the last one renders");
   const std::string type = ctx.attr(n, "type");
   if (type == "perspective")
     sc.sensor = SensorKind::perspective;
@@ -479,6 +481,27 @@ void parse_children(xml::Ctx& ctx, pugi::xml_node root, int depth) {
   }
 }
 
+// No <sensor>: Mitsuba's default, a 45 degree perspective camera looking along +z from
+// below the scene's bounding box, far enough back to see all of it.
+void default_sensor(xml::Ctx& ctx, pugi::xml_node root) {
+  Scene& sc = *ctx.scene;
+  sc.fov = 45, sc.fov_axis = "x";
+  V3 lo(std::numeric_limits<double>::infinity()), hi(-lo.x);
+  for (const Shape& s : sc.shapes) {
+    if (s.kind == Shape::Kind::sphere)
+      lo = vmin(lo, s.center - V3(s.radius)), hi = vmax(hi, s.center + V3(s.radius));
+    for (const V3& q : s.positions) lo = vmin(lo, q), hi = vmax(hi, q);
+  }
+  ctx.warn(root, "no <sensor>: using Mitsuba's default camera (45 degrees, framing the scene)");
+  if (!(lo.x <= hi.x)) return;
+  const V3 c = 0.5 * (lo + hi), ext = hi - lo;
+  const double distance = max_comp(ext) / (2 * std::tan(45 * kPi / 360));
+  sc.far_clip = max_comp(ext) * 5 + distance;
+  sc.near_clip = distance / 100;
+  sc.camera_to_world = Mat4::translate({c.x, c.y, lo.z - distance});
+  if (!(sc.near_clip > 0)) sc.near_clip = 1e-2, sc.far_clip = 1e4; // a point-like scene
+}
+
 std::shared_ptr<const Scene> parse(const std::string& text, const std::string& name,
                                    const std::map<std::string, std::string>& defines,
                                    const std::string& base_dir) {
@@ -500,6 +523,7 @@ std::shared_ptr<const Scene> parse(const std::string& text, const std::string& n
     for (const V3& q : s.positions) sc = std::max(sc, max_comp(vmax(q, -q)));
   }
   scene->scene_scale = sc;
+  if (ctx.sensors == 0) default_sensor(ctx, root);
   scene->build_accel();
   // A -D the scene never declares nor uses is a typo, not a no-op. (Checked last, so that
   // errors in the scene itself come first and fuzzing still reaches build_accel.)

@@ -69,7 +69,7 @@ struct Scene {
   uint64_t sampler_seed = 0;
 
   // integrator
-  std::string integrator = "direct";
+  std::string integrator = "path"; // Mitsuba's default when the scene names none
   int emitter_samples = 1, bsdf_samples = 1;
   int max_depth = -1, rr_depth = 5;
   bool hide_emitters = false;

@@ -54,6 +54,11 @@ if(TARGET nusselt)
   # a published Mitsuba scene with <path> and <include>, unchanged
   render_cli_test(published_include 0 "samples/s" render ${_data}/veach/veach_mis_direct.xml
     -o ${_out}/veach.png --spp 1 --width 96 --height 64)
+  # Mitsuba 3 features as published scenes use them (moment, spectra, PLY, shapegroup, crop)
+  render_cli_test(mitsuba_features 0 "moment" render ${_data}/mitsuba_features.xml
+    -o ${_out}/features.png)
+  render_cli_test(truncated_ply 2 "truncated_ply\\.xml:5: PLY file '.*truncated\\.ply': truncated data"
+    render ${_data}/truncated_ply.xml -o ${_out}/keep.exr)
   render_cli_test(undeclared_define 2 "path_box\\.xml: -D nope=1: the scene has no parameter 'nope'"
     render ${_data}/path_box.xml -D nope=1 -o ${_out}/keep.exr)
   # checked before rendering: nothing is written

@@ -281,7 +281,7 @@ TEST(Parser, LightSelection) {
 TEST(ParserErrors, EachCaseNamesFileAndLine) {
   expect_error("<shape type=\"sphere\">\n</shap>", 3, "malformed XML");
   expect_error("<texture type=\"bitmap\"/>", 2, "unknown element <texture>");
-  expect_error("<shape type=\"ply\"/>", 2, "unknown shape plugin \"ply\"");
+  expect_error("<shape type=\"cylinder\"/>", 2, "unknown shape plugin \"cylinder\"");
   expect_error("\n<bsdf type=\"velvet\"/>", 3, "unknown BSDF plugin \"velvet\"");
   expect_error("<emitter type=\"spot\"/>", 2, "unknown emitter plugin \"spot\"");
   expect_error("<sensor type=\"thinlens\"/>", 2, "unknown sensor plugin");

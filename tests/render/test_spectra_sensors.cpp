@@ -265,6 +265,23 @@ TEST(Sensor, OrthographicNearClipAndCrop) {
                nr::SceneError);
 }
 
+TEST(Sensor, MitsubaDefaultsWithoutSensorOrIntegrator) {
+  // No <integrator>: a path tracer (max_depth -1, rr_depth 5). No <sensor>: 45 degrees along
+  // x, looking along +z from below the bounding box, at the distance that frames it.
+  const auto s = load(R"(<shape type="sphere"><point name="center" x="1" y="2" z="3"/></shape>)");
+  EXPECT_EQ(s->integrator, "path");
+  EXPECT_EQ(s->max_depth, -1);
+  EXPECT_EQ(s->rr_depth, 5);
+  const double distance = 2 / (2 * std::tan(22.5 * kPi / 180)); // the box is 2 wide
+  const nr::V3 eye = s->camera_to_world.point(nr::V3(0));
+  EXPECT_NEAR(nr::length(eye - nr::V3(1, 2, 2 - distance)), 0, 1e-12);
+  EXPECT_NEAR(s->near_clip, distance / 100, 1e-12);
+  const nr::Camera c(*s, 768, 576, true);
+  EXPECT_NEAR(tan_off_axis(c, 768, 288), std::tan(22.5 * kPi / 180), 1e-9);
+  EXPECT_EQ(nr::scene_info(*s).width, 768); // Mitsuba's hdrfilm default 768 x 576
+  EXPECT_EQ(nr::scene_info(*s).height, 576);
+}
+
 // A 10 x 10 diffuse plane at z = 0 under a point light, a small sphere light in view; one
 // ray through each pixel centre.
 std::string depth_scene(const std::string& integrator) {
