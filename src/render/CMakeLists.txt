@@ -17,6 +17,7 @@ configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cp
 
 add_library(nusselt_render STATIC
   accel.cpp bsdf.cpp image_io.cpp parser.cpp parser_bsdf.cpp parser_mesh.cpp parser_xml.cpp
+  parser_sensor.cpp
   render.cpp sampler.cpp camera.cpp integrator.cpp direct.cpp path.cpp
   lights/light.cpp lights/sphere.cpp lights/sun.cpp lights/mesh_area.cpp lights/point.cpp
   lights/constant.cpp

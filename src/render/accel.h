@@ -10,8 +10,9 @@ struct Hit {
   int shape = -1;
   V3 p; // hit point
   V3 n; // geometric normal (after flip_normals): the emitting / front side
-  V3 ns; // shading normal: the vertex normals interpolated (after flip_normals), else n
   int prim = 0;
+  // shading normal: the vertex normals interpolated (after flip_normals), else n
+  V3 ns;
 };
 
 bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit);

@@ -7,10 +7,10 @@ namespace nusselt::render {
 
 struct Camera {
   Mat4 m;
-  V3 origin;         // perspective: the pinhole
-  V3 forward;        // unit camera +z in world space
-  double tx, ty;     // perspective: tan of the half field of view; orthographic: half extent
-  int fw, fh;        // the full film
+  V3 origin;          // perspective: the pinhole
+  V3 forward;         // unit camera +z in world space
+  double tx, ty;      // perspective: tan of the half field of view; orthographic: half extent
+  int fw, fh;         // the full film
   int cx = 0, cy = 0; // the crop window's offset in the film
   double near_clip;
   bool ortho;

@@ -114,9 +114,8 @@ MeshData read_obj(const std::string& path, const std::string& where) {
         const size_t v = size_t(ix.vertex_index);
         d.positions.push_back({at.vertices[3 * v], at.vertices[3 * v + 1], at.vertices[3 * v + 2]});
         const size_t n = size_t(std::max(vn, 0)), u = size_t(std::max(vt, 0));
-        d.normals.push_back(vn < 0 ? V3(0)
-                                   : V3(at.normals[3 * n], at.normals[3 * n + 1],
-                                        at.normals[3 * n + 2]));
+        d.normals.push_back(
+            vn < 0 ? V3(0) : V3(at.normals[3 * n], at.normals[3 * n + 1], at.normals[3 * n + 2]));
         d.uvs.push_back(vt < 0 ? Vec2<double>{0, 0}
                                : Vec2<double>{at.texcoords[2 * u], at.texcoords[2 * u + 1]});
       }

@@ -277,15 +277,14 @@ Rgb Props::get_rgb(const std::string& name, Rgb dflt) {
 // like eta, or a reflectance).
 Rgb Props::spectrum(pugi::xml_node n, const std::string& name) {
   namespace sp = spectra;
-  const bool unbounded = name == "eta" || name == "k" || name == "int_ior" ||
-                         name == "ext_ior" || name == "sigma_t";
-  const sp::Role role = unbounded                                 ? sp::Role::unbounded
+  const bool unbounded =
+      name == "eta" || name == "k" || name == "int_ior" || name == "ext_ior" || name == "sigma_t";
+  const sp::Role role = unbounded                                  ? sp::Role::unbounded
                         : std::string(plugin_.name()) == "emitter" ? sp::Role::emission
                                                                    : sp::Role::reflectance;
   if (ctx_.has(n, "type")) return blackbody(n, role);
   const bool has_value = ctx_.has(n, "value"), has_file = ctx_.has(n, "filename");
-  if (has_value == has_file)
-    ctx_.fail(n, "<spectrum> needs exactly one of 'value' and 'filename'");
+  if (has_value == has_file) ctx_.fail(n, "<spectrum> needs exactly one of 'value' and 'filename'");
   sp::Tabulated tab;
   std::string err;
   if (has_value) {
@@ -297,7 +296,8 @@ Rgb Props::spectrum(pugi::xml_node n, const std::string& name) {
                      "for three numbers)");
       return sp::uniform_to_srgb(v[0], role);
     }
-    if (!sp::parse_pairs(text, &tab, &err)) ctx_.fail(n, "<spectrum name=\"" + name + "\">: " + err);
+    if (!sp::parse_pairs(text, &tab, &err))
+      ctx_.fail(n, "<spectrum name=\"" + name + "\">: " + err);
   } else {
     const std::string file = ctx_.attr(n, "filename"), path = ctx_.resolve(file);
     if (path.empty())

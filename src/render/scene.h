@@ -22,7 +22,7 @@ struct Shape {
   std::vector<V3> positions;
   std::vector<unsigned> indices; // 3 per triangle
   std::vector<V3> face_normals;
-  std::vector<V3> normals; // per position (world space, unit; 0 = flat there), or empty
+  std::vector<V3> normals;      // per position (world space, unit; 0 = flat there), or empty
   std::vector<double> area_cdf; // cumulative triangle areas (for area lights)
   double area = 0;
   bool flip_normals = false;
@@ -60,8 +60,8 @@ struct Scene {
   Mat4 camera_to_world;
   double fov = 46.7930; // degrees along fov_axis; Mitsuba's default: 50 mm on 35 mm film
   std::string fov_axis = "diagonal";
-  double near_clip = 1e-2, far_clip = 1e4; // Mitsuba's defaults
-  int width = 768, height = 576;           // the film
+  double near_clip = 1e-2, far_clip = 1e4;                         // Mitsuba's defaults
+  int width = 768, height = 576;                                   // the film
   int crop_x = 0, crop_y = 0, crop_width = 768, crop_height = 576; // the image: a window of it
   FilterKind filter = FilterKind::gaussian;
   SamplerKind sampler = SamplerKind::independent;

@@ -25,8 +25,8 @@ namespace {
 // A square pyramid without its base: 5 vertices, 4 triangles, with vertex normals and UVs.
 struct Mesh {
   std::vector<float> p{0, 0, 1, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0};
-  std::vector<float> n{0, 0, 1, 0.7071f, 0, 0.7071f, 0, 0.7071f, 0.7071f, -0.7071f, 0, 0.7071f,
-                       0, -0.7071f, 0.7071f};
+  std::vector<float> n{0,       0,        1, 0.7071f, 0, 0.7071f,  0,      0.7071f,
+                       0.7071f, -0.7071f, 0, 0.7071f, 0, -0.7071f, 0.7071f};
   std::vector<float> uv{0.5f, 0.5f, 1, 0.5f, 0.5f, 1, 0, 0.5f, 0.5f, 0};
   std::vector<uint32_t> f{0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1};
 };
@@ -40,8 +40,10 @@ void write(const std::string& name, const std::string& bytes) {
 
 std::string obj(const Mesh& m) {
   std::ostringstream o;
-  for (size_t i = 0; i < 5; ++i) o << "v " << m.p[3 * i] << " " << m.p[3 * i + 1] << " " << m.p[3 * i + 2] << "\n";
-  for (size_t i = 0; i < 5; ++i) o << "vn " << m.n[3 * i] << " " << m.n[3 * i + 1] << " " << m.n[3 * i + 2] << "\n";
+  for (size_t i = 0; i < 5; ++i)
+    o << "v " << m.p[3 * i] << " " << m.p[3 * i + 1] << " " << m.p[3 * i + 2] << "\n";
+  for (size_t i = 0; i < 5; ++i)
+    o << "vn " << m.n[3 * i] << " " << m.n[3 * i + 1] << " " << m.n[3 * i + 2] << "\n";
   for (size_t i = 0; i < 5; ++i) o << "vt " << m.uv[2 * i] << " " << m.uv[2 * i + 1] << "\n";
   for (size_t t = 0; t < 4; ++t) {
     o << "f";
@@ -54,7 +56,8 @@ std::string obj(const Mesh& m) {
   return o.str();
 }
 
-template <class T> void put(std::string& s, T v, bool big) {
+template <class T>
+void put(std::string& s, T v, bool big) {
   char raw[sizeof(T)];
   std::memcpy(raw, &v, sizeof(T));
   if (big)
@@ -70,7 +73,8 @@ const char* kPlyVertexHeader =
 
 // Faces: one triangle and one quad (the last two triangles as a fan 0 3 4 1).
 std::string ply(const Mesh& m, const std::string& format) {
-  std::string s = "ply\nformat " + format + " 1.0\ncomment written by the test\n" + kPlyVertexHeader;
+  std::string s =
+      "ply\nformat " + format + " 1.0\ncomment written by the test\n" + kPlyVertexHeader;
   if (format == "ascii") {
     std::ostringstream o;
     for (size_t i = 0; i < 5; ++i)
@@ -87,7 +91,8 @@ std::string ply(const Mesh& m, const std::string& format) {
     for (int k = 0; k < 2; ++k) put(s, m.uv[2 * i + size_t(k)], big);
     s += std::string("\xff\x00\x00", 3);
   }
-  for (const std::vector<int32_t>& face : {std::vector<int32_t>{0, 1, 2}, {0, 2, 3}, {0, 3, 4, 1}}) {
+  for (const std::vector<int32_t>& face :
+       {std::vector<int32_t>{0, 1, 2}, {0, 2, 3}, {0, 3, 4, 1}}) {
     put(s, uint8_t(face.size()), big);
     for (int32_t i : face) put(s, i, big);
   }
@@ -132,8 +137,7 @@ std::shared_ptr<const nr::Scene> load(const std::string& body) {
                                dir());
 }
 std::string shape(const std::string& type, const std::string& file, const std::string& extra = "") {
-  return "<shape type=\"" + type + "\"><string name=\"filename\" value=\"" + file + "\"/>" +
-         extra +
+  return "<shape type=\"" + type + "\"><string name=\"filename\" value=\"" + file + "\"/>" + extra +
          "<transform name=\"to_world\"><scale x=\"2\" y=\"1\" z=\"0.5\"/><rotate z=\"1\" "
          "angle=\"30\"/><translate x=\"1\"/></transform></shape>";
 }
@@ -158,7 +162,8 @@ TEST(Meshes, PlyAndSerializedEqualObj) {
   Mesh other;
   for (float& x : other.p) x *= 3;
   write("nusselt_pyr4.serialized",
-        serialized({serialized_mesh(other, 4, false, "first"), serialized_mesh(m, 4, true, "pyr")}, 4));
+        serialized({serialized_mesh(other, 4, false, "first"), serialized_mesh(m, 4, true, "pyr")},
+                   4));
   const auto s = load(shape("obj", "nusselt_pyr.obj") + shape("ply", "nusselt_pyr_a.ply") +
                       shape("ply", "nusselt_pyr_le.ply") + shape("ply", "nusselt_pyr_be.ply") +
                       shape("serialized", "nusselt_pyr3.serialized") +
@@ -171,7 +176,8 @@ TEST(Meshes, PlyAndSerializedEqualObj) {
   for (size_t k = 1; k < 6; ++k) {
     const std::vector<nr::V3> c = corners(s->shapes[k]);
     ASSERT_EQ(c.size(), ref.size()) << k;
-    for (size_t i = 0; i < c.size(); ++i) EXPECT_LT(nr::length(c[i] - ref[i]), 1e-6) << k << " " << i;
+    for (size_t i = 0; i < c.size(); ++i)
+      EXPECT_LT(nr::length(c[i] - ref[i]), 1e-6) << k << " " << i;
     for (size_t t = 0; t < 4; ++t)
       EXPECT_LT(nr::length(s->shapes[k].face_normals[t] - s->shapes[0].face_normals[t]), 1e-6);
   }

@@ -110,7 +110,8 @@ TEST(Spectra, ReflectanceListAgainstCieIntegral) {
   const std::vector<double> wl1{360, 830}, one{1, 1};
   const nr::V3 white = expected(wl1, one, false);
   expect_rel(white, nr::V3(1), 2e-3, "white (expected)");
-  const nr::V3 half = nr::spectra::tabulated_to_srgb({wl1, {0.5, 0.5}}, nr::spectra::Role::reflectance);
+  const nr::V3 half =
+      nr::spectra::tabulated_to_srgb({wl1, {0.5, 0.5}}, nr::spectra::Role::reflectance);
   expect_rel(half, nr::V3(0.5), 3e-3, "grey 0.5");
 }
 
@@ -121,10 +122,10 @@ TEST(Spectra, EmissionIsNotWeightedByD65) {
   expect_rel(got, want, kRiemann, "equal-energy emission");
   EXPECT_GT(got.x, 1.15); // purple-ish: E white is not D65 white
   // A single value in an emitter: value * xyz_to_srgb(1, 1, 1).
-  expect_rel(nr::spectra::uniform_to_srgb(2, nr::spectra::Role::emission),
-             2.0 * srgb(nr::V3(1)), 1e-12, "uniform emission");
-  expect_rel(nr::spectra::uniform_to_srgb(0.3, nr::spectra::Role::reflectance), nr::V3(0.3),
-             1e-12, "uniform reflectance");
+  expect_rel(nr::spectra::uniform_to_srgb(2, nr::spectra::Role::emission), 2.0 * srgb(nr::V3(1)),
+             1e-12, "uniform emission");
+  expect_rel(nr::spectra::uniform_to_srgb(0.3, nr::spectra::Role::reflectance), nr::V3(0.3), 1e-12,
+             "uniform reflectance");
 }
 
 TEST(Spectra, BlackbodyAgainstPlanckIntegral) {
@@ -144,14 +145,15 @@ TEST(Spectra, ParsedAsMitsubaDoes) {
     std::ofstream f(dir + "/nusselt_refl.spd");
     f << "# a comment\n400 0.78\n500 0.78\n\n600 0.2\n700 0.5\n";
   }
-  auto s = load(R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.78, 500:0.78, 600:0.2, 700:0.5"/></bsdf>
+  auto s = load(
+      R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.78, 500:0.78, 600:0.2, 700:0.5"/></bsdf>
 <bsdf type="diffuse"><spectrum name="reflectance" filename="nusselt_refl.spd"/></bsdf>
 <bsdf type="diffuse"><spectrum name="reflectance" value="0.25"/></bsdf>
 <shape type="sphere"><emitter type="area"><spectrum name="radiance" value="3"/></emitter></shape>
 <shape type="sphere"><emitter type="area"><spectrum name="radiance" value="360:1, 830:1"/></emitter></shape>
 <shape type="sphere"><emitter type="area"><spectrum type="blackbody" name="radiance">
   <float name="temperature" value="5000"/></spectrum></emitter></shape>)",
-                dir);
+      dir);
   const nr::V3 want = expected({400, 500, 600, 700}, {0.78, 0.78, 0.2, 0.5}, false);
   expect_rel(s->bsdfs[0].reflectance, want, kRiemann, "inline pairs");
   expect_rel(s->bsdfs[1].reflectance, want, kRiemann, ".spd file");
@@ -160,12 +162,14 @@ TEST(Spectra, ParsedAsMitsubaDoes) {
   expect_rel(s->emitters[1].radiance, expected({360, 830}, {1, 1}, true), kRiemann, "list");
   EXPECT_GT(s->emitters[2].radiance.x, s->emitters[2].radiance.z); // 5000 K: reddish
   // Errors: file:line and what is wrong.
-  for (const char* bad : {R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5"/></bsdf>)",
-                          R"(<bsdf type="diffuse"><spectrum name="reflectance" value="500:0.5, 400:0.5"/></bsdf>)",
-                          R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400-0.5, 500:1"/></bsdf>)",
-                          R"(<bsdf type="diffuse"><spectrum name="reflectance" value="0.1 0.2 0.3"/></bsdf>)",
-                          R"(<bsdf type="diffuse"><spectrum name="reflectance" filename="nope.spd"/></bsdf>)",
-                          R"(<bsdf type="diffuse"><spectrum type="blackbody" name="reflectance"><float name="temperature" value="5000"/></spectrum></bsdf>)"}) {
+  for (
+      const char* bad :
+      {R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum name="reflectance" value="500:0.5, 400:0.5"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400-0.5, 500:1"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum name="reflectance" value="0.1 0.2 0.3"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum name="reflectance" filename="nope.spd"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum type="blackbody" name="reflectance"><float name="temperature" value="5000"/></spectrum></bsdf>)"}) {
     try {
       load(bad, dir);
       ADD_FAILURE() << "no error for " << bad;
@@ -213,11 +217,12 @@ TEST(Sensor, FovAxes) {
   struct Case {
     const char* axis;
     double x, y; // film point at the fov's edge for 30 x 20
-  } cases[] = {{"x", 30, 10}, {"y", 15, 0}, {"diagonal", 0, 0}, {"smaller", 15, 0},
-               {"larger", 30, 10}};
+  } cases[] = {
+      {"x", 30, 10}, {"y", 15, 0}, {"diagonal", 0, 0}, {"smaller", 15, 0}, {"larger", 30, 10}};
   for (const Case& k : cases) {
-    auto s = load(sensor(std::string(R"(<float name="fov" value="60"/><string name="fov_axis" value=")") +
-                         k.axis + "\"/>"));
+    auto s = load(
+        sensor(std::string(R"(<float name="fov" value="60"/><string name="fov_axis" value=")") +
+               k.axis + "\"/>"));
     const nr::Camera c(*s, 30, 20, true);
     EXPECT_NEAR(tan_off_axis(c, k.x, k.y), t, 1e-9) << k.axis;
   }
@@ -230,7 +235,7 @@ TEST(Sensor, OrthographicNearClipAndCrop) {
                        30, 20, "orthographic"));
   const nr::Camera c(*s, 30, 20, true);
   nr::V3 o, d;
-  c.ray(0, 10, &o, &d); // the left edge: camera +x (Mitsuba's x is left), scaled by 2
+  c.ray(0, 10, &o, &d);        // the left edge: camera +x (Mitsuba's x is left), scaled by 2
   EXPECT_NEAR(o.x, -2, 1e-12); // looking down -z with y up, the left is world -x
   EXPECT_NEAR(o.y, 0, 1e-12);
   EXPECT_NEAR(o.z, 5 - 2 * 0.5, 1e-12); // the near plane, scaled by to_world too
@@ -245,8 +250,9 @@ TEST(Sensor, OrthographicNearClipAndCrop) {
   EXPECT_NEAR(nr::dot(o - p.origin, p.forward), 0.25, 1e-12);
 
   // Crop window: the image is the window; its rays are the full film's.
-  s = load(sensor(R"(<float name="fov" value="50"/>)", 30, 20, "perspective",
-                  R"(<integer name="crop_offset_x" value="7"/><integer name="crop_offset_y" value="3"/>
+  s = load(
+      sensor(R"(<float name="fov" value="50"/>)", 30, 20, "perspective",
+             R"(<integer name="crop_offset_x" value="7"/><integer name="crop_offset_y" value="3"/>
       <integer name="crop_width" value="10"/><integer name="crop_height" value="5"/>)"));
   EXPECT_EQ(nr::scene_info(*s).width, 10);
   EXPECT_EQ(nr::scene_info(*s).height, 5);
@@ -258,11 +264,14 @@ TEST(Sensor, OrthographicNearClipAndCrop) {
   nr::RenderOptions opt;
   opt.threads = 1;
   EXPECT_EQ(nr::render(*s, opt).image.width, 10);
-  EXPECT_THROW(load(sensor("", 30, 20, "perspective",
-                           R"(<integer name="crop_offset_x" value="25"/><integer name="crop_width" value="10"/>)")),
-               nr::SceneError);
-  EXPECT_THROW(load(sensor(R"(<float name="fov" value="50"/><string name="focal_length" value="50mm"/>)")),
-               nr::SceneError);
+  EXPECT_THROW(
+      load(sensor(
+          "", 30, 20, "perspective",
+          R"(<integer name="crop_offset_x" value="25"/><integer name="crop_width" value="10"/>)")),
+      nr::SceneError);
+  EXPECT_THROW(
+      load(sensor(R"(<float name="fov" value="50"/><string name="focal_length" value="50mm"/>)")),
+      nr::SceneError);
 }
 
 TEST(Sensor, MitsubaDefaultsWithoutSensorOrIntegrator) {
@@ -301,11 +310,15 @@ std::string depth_scene(const std::string& integrator) {
 TEST(Integrator, PathDepthsAsMitsuba) {
   nr::RenderOptions opt;
   opt.pixel_centers = true, opt.threads = 1;
-  const auto px = [](const nr::Image& im, int x, int y) { return im.rgb[3 * size_t(y * im.width + x)]; };
+  const auto px = [](const nr::Image& im, int x, int y) {
+    return im.rgb[3 * size_t(y * im.width + x)];
+  };
   // The centre pixel sees the plane at the origin: the point light at height 2 gives
   // 0.5 / pi * 3 / 4 directly; pixel (2, 2) sees the sphere light (radiance 7).
   const double direct = 0.5 / kPi * 3 / 4;
-  auto im = [&](const std::string& params) { return nr::render(*load(depth_scene(params)), opt).image; };
+  auto im = [&](const std::string& params) {
+    return nr::render(*load(depth_scene(params)), opt).image;
+  };
   const nr::Image d0 = im(R"(<integer name="max_depth" value="0"/>)");
   const nr::Image d1 = im(R"(<integer name="max_depth" value="1"/>)");
   const nr::Image d2 = im(R"(<integer name="max_depth" value="2"/>)");
@@ -316,7 +329,8 @@ TEST(Integrator, PathDepthsAsMitsuba) {
   // 2: direct light (the point light is exact; the sphere light adds its sampled share).
   EXPECT_GE(px(d2, 4, 4), direct * (1 - 1e-6));
   EXPECT_GE(px(d2, 2, 2), 7 * (1 - 1e-6)); // plus the light its diffuse surface reflects
-  const nr::Image h = im(R"(<integer name="max_depth" value="2"/><boolean name="hide_emitters" value="true"/>)");
+  const nr::Image h =
+      im(R"(<integer name="max_depth" value="2"/><boolean name="hide_emitters" value="true"/>)");
   EXPECT_NEAR(px(h, 2, 2), px(d2, 2, 2) - 7, 1e-5); // hidden: the emission, not the reflection
   EXPECT_THROW(load(depth_scene(R"(<integer name="rr_depth" value="0"/>)")), nr::SceneError);
   EXPECT_THROW(load(depth_scene(R"(<integer name="max_depth" value="-2"/>)")), nr::SceneError);

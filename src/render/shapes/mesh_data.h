@@ -11,9 +11,9 @@ namespace nusselt::render {
 
 struct MeshData {
   std::vector<V3> positions;
-  std::vector<V3> normals;           // one per position, or empty
-  std::vector<Vec2<double>> uvs;     // one per position, or empty
-  std::vector<unsigned> indices;     // 3 per triangle, into positions
+  std::vector<V3> normals;       // one per position, or empty
+  std::vector<Vec2<double>> uvs; // one per position, or empty
+  std::vector<unsigned> indices; // 3 per triangle, into positions
 };
 
 // PLY (ascii, binary little and big endian): the `vertex` element's x, y, z, nx, ny, nz and
@@ -25,8 +25,7 @@ bool read_ply(const std::string& bytes, MeshData* out, std::string* error);
 
 // Mitsuba's serialized format (versions 3 and 4, zlib-compressed, float or double), mesh
 // number shape_index of the file. False with *error on malformed or truncated input.
-bool read_serialized(const std::string& bytes, int shape_index, MeshData* out,
-                     std::string* error);
+bool read_serialized(const std::string& bytes, int shape_index, MeshData* out, std::string* error);
 
 // Triangles with an index out of range, NaN or infinite coordinates: false with *error.
 bool check_mesh(const MeshData& m, std::string* error);

@@ -28,7 +28,8 @@ struct Error {
   std::string msg;
 };
 
-template <class T> T load_le(const std::string& b, size_t at) {
+template <class T>
+T load_le(const std::string& b, size_t at) {
   if (at > b.size() || b.size() - at < sizeof(T)) throw Error{"truncated file"};
   unsigned char raw[sizeof(T)];
   std::memcpy(raw, b.data() + at, sizeof(T));
@@ -64,11 +65,11 @@ public:
       if (r == Z_STREAM_END || r == Z_BUF_ERROR) // ended, or no progress possible
         throw Error{"truncated compressed data"};
       if (r != Z_OK && r != Z_BUF_ERROR)
-        throw Error{std::string("corrupt compressed data (zlib: ") + (z_.msg ? z_.msg : "?") +
-                    ")"};
+        throw Error{std::string("corrupt compressed data (zlib: ") + (z_.msg ? z_.msg : "?") + ")"};
     }
   }
-  template <class T> T value() {
+  template <class T>
+  T value() {
     unsigned char raw[sizeof(T)];
     read(raw, sizeof(T));
     T v = 0;
@@ -148,18 +149,18 @@ void read_mesh(const std::string& b, int shape_index, MeshData* m) {
   const bool dbl = (flags & kDouble) != 0;
   if (dbl && (flags & kSingle)) throw Error{"both single and double precision flags"};
   const uint64_t real = dbl ? 8 : 4;
-  const uint64_t per_vertex = real * (3 + (flags & kNormals ? 3 : 0) + (flags & kUvs ? 2 : 0) +
-                                      (flags & kColors ? 3 : 0));
+  const uint64_t per_vertex =
+      real * (3 + (flags & kNormals ? 3 : 0) + (flags & kUvs ? 2 : 0) + (flags & kColors ? 3 : 0));
   // Bound the counts by what the compressed bytes can hold before allocating.
   const uint64_t budget = z.max_output();
-  if (nv > budget / per_vertex || nf > budget / 12 ||
-      nv * per_vertex + nf * 12 > budget)
+  if (nv > budget / per_vertex || nf > budget / 12 || nv * per_vertex + nf * 12 > budget)
     throw Error{"counts (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
                 " triangles) exceed what the file can hold"};
   if (nv > 0xFFFFFFFFull) throw Error{"more than 2^32 vertices"};
   const size_t n = size_t(nv);
   const std::vector<double> pos = z.reals(3 * n, dbl);
-  for (size_t i = 0; i < n; ++i) m->positions.push_back({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]});
+  for (size_t i = 0; i < n; ++i)
+    m->positions.push_back({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]});
   if (flags & kNormals) {
     const std::vector<double> nr = z.reals(3 * n, dbl);
     for (size_t i = 0; i < n; ++i) m->normals.push_back({nr[3 * i], nr[3 * i + 1], nr[3 * i + 2]});
@@ -183,8 +184,7 @@ void read_mesh(const std::string& b, int shape_index, MeshData* m) {
 
 } // namespace
 
-bool read_serialized(const std::string& bytes, int shape_index, MeshData* out,
-                     std::string* error) {
+bool read_serialized(const std::string& bytes, int shape_index, MeshData* out, std::string* error) {
   *out = MeshData();
   try {
     if (shape_index < 0) throw Error{"shape_index must be non-negative"};

@@ -31,7 +31,7 @@ enum class Role {
   unbounded    // eta, k, int_ior, ext_ior, sigma_t: D65-weighted, clamped at 0 only
 };
 
-V3 cie_xyz(double lambda);    // the matching functions, linear between the 5 nm nodes
+V3 cie_xyz(double lambda);     // the matching functions, linear between the 5 nm nodes
 double cie_d65(double lambda); // D65 scaled by kD65Normalization
 V3 xyz_to_srgb(V3 xyz);        // ITU-R BT.709 primaries, D65 white (Mitsuba's matrix)
 
