@@ -311,6 +311,7 @@ Rgb Props::spectrum(pugi::xml_node n, const std::string& name) {
   }
   bool clamped = false;
   const Rgb c = sp::tabulated_to_srgb(tab, role, &clamped);
+  if (!finite(c)) ctx_.fail(n, "spectrum '" + name + "' overflows (values too large)");
   if (clamped) ctx_.warn(n, "spectrum '" + name + "' is out of the sRGB gamut; clamped");
   return c;
 }

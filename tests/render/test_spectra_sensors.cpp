@@ -167,6 +167,7 @@ TEST(Spectra, ParsedAsMitsubaDoes) {
       {R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="500:0.5, 400:0.5"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400-0.5, 500:1"/></bsdf>)",
+        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:1e308, 500:-1e308"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="0.1 0.2 0.3"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" filename="nope.spd"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum type="blackbody" name="reflectance"><float name="temperature" value="5000"/></spectrum></bsdf>)"}) {
@@ -294,12 +295,12 @@ TEST(Sensor, MitsubaDefaultsWithoutSensorOrIntegrator) {
 // A 10 x 10 diffuse plane at z = 0 under a point light, a small sphere light in view; one
 // ray through each pixel centre.
 std::string depth_scene(const std::string& integrator) {
-  return R"(<integrator type="path">)" + integrator + R"(</integrator>
-<sensor type="perspective"><float name="fov" value="40"/>
+  return R"(<integrator type="path">)" + integrator + "</integrator>" +
+         sensor(R"(<float name="fov" value="40"/>
   <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
-  <sampler type="independent"><integer name="sample_count" value="1"/></sampler>
-  <film type="hdrfilm"><integer name="width" value="9"/><integer name="height" value="9"/>
-  <rfilter type="box"/></film></sensor>
+  <sampler type="independent"><integer name="sample_count" value="1"/></sampler>)",
+                9, 9, "perspective", R"(<rfilter type="box"/>)") +
+         R"(
 <shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
   <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>
 <shape type="sphere"><point name="center" x="-0.566" y="0.566" z="0.5"/><float name="radius" value="0.2"/>

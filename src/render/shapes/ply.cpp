@@ -78,45 +78,29 @@ public:
   }
 
 private:
+  template <class T> static double as(const unsigned char* r) {
+    T v;
+    std::memcpy(&v, r, sizeof v);
+    return double(v);
+  }
   static double decode(Type t, const unsigned char* r) {
     switch (t) {
-    case Type::i8: {
-      int8_t v;
-      std::memcpy(&v, r, 1);
-      return v;
-    }
+    case Type::i8:
+      return as<int8_t>(r);
     case Type::u8:
-      return r[0];
-    case Type::i16: {
-      int16_t v;
-      std::memcpy(&v, r, 2);
-      return v;
-    }
-    case Type::u16: {
-      uint16_t v;
-      std::memcpy(&v, r, 2);
-      return v;
-    }
-    case Type::i32: {
-      int32_t v;
-      std::memcpy(&v, r, 4);
-      return v;
-    }
-    case Type::u32: {
-      uint32_t v;
-      std::memcpy(&v, r, 4);
-      return v;
-    }
-    case Type::f32: {
-      float v;
-      std::memcpy(&v, r, 4);
-      return v;
-    }
-    default: {
-      double v;
-      std::memcpy(&v, r, 8);
-      return v;
-    }
+      return as<uint8_t>(r);
+    case Type::i16:
+      return as<int16_t>(r);
+    case Type::u16:
+      return as<uint16_t>(r);
+    case Type::i32:
+      return as<int32_t>(r);
+    case Type::u32:
+      return as<uint32_t>(r);
+    case Type::f32:
+      return as<float>(r);
+    default:
+      return as<double>(r);
     }
   }
   double read_ascii(Type t) {

@@ -58,7 +58,8 @@ V3 tabulated_to_srgb(const Tabulated& s, Role role, bool* clamped) {
     xyz += cie_xyz(w) * (v * kCieYNormalization * (d65 ? cie_d65(w) : 1.0));
   }
   xyz *= (kCieMax - kCieMin) / steps;
-  V3 rgb = xyz_to_srgb(xyz);
+  const V3 rgb = xyz_to_srgb(xyz);
+  if (!finite(rgb)) return rgb; // overflow: the caller reports it
   const V3 lo = vmax(rgb, V3(0));
   const V3 out = role == Role::reflectance ? vmin(lo, V3(1)) : lo;
   if (clamped) *clamped = out.x != rgb.x || out.y != rgb.y || out.z != rgb.z;

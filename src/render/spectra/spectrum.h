@@ -37,7 +37,8 @@ V3 xyz_to_srgb(V3 xyz);        // ITU-R BT.709 primaries, D65 white (Mitsuba's m
 
 // Mitsuba's spectrum_list_to_srgb: the spectrum (linear between its nodes, zero outside)
 // times the CMFs (and D65) summed at 1000 points over [360, 830] nm, then XYZ -> sRGB and
-// clamped. *clamped (optional) tells whether the colour was out of gamut.
+// clamped. *clamped (optional) tells whether the colour was out of gamut. Not finite if the
+// values overflow.
 V3 tabulated_to_srgb(const Tabulated& s, Role role, bool* clamped = nullptr);
 
 // A single value: Mitsuba's uniform spectrum (inside an emitter, value * xyz_to_srgb(1)).
