@@ -167,7 +167,7 @@ TEST(Spectra, ParsedAsMitsubaDoes) {
       {R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:0.5"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="500:0.5, 400:0.5"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400-0.5, 500:1"/></bsdf>)",
-        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:1e308, 500:-1e308"/></bsdf>)",
+       R"(<bsdf type="diffuse"><spectrum name="reflectance" value="400:1e308, 500:-1e308"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" value="0.1 0.2 0.3"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum name="reflectance" filename="nope.spd"/></bsdf>)",
        R"(<bsdf type="diffuse"><spectrum type="blackbody" name="reflectance"><float name="temperature" value="5000"/></spectrum></bsdf>)"}) {

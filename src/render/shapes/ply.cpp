@@ -78,7 +78,8 @@ public:
   }
 
 private:
-  template <class T> static double as(const unsigned char* r) {
+  template <class T>
+  static double as(const unsigned char* r) {
     T v;
     std::memcpy(&v, r, sizeof v);
     return double(v);
