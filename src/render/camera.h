@@ -25,9 +25,9 @@ struct Camera {
       *d = forward;
       return;
     }
-    const V3 local = normalize(V3(-nx * tx, ny * ty, 1));
+    const V3 local(-nx * tx, ny * ty, 1);
     *d = normalize(m.vector(local));
-    *o = origin + (near_clip / local.z) * *d;
+    *o = origin + (near_clip * length(local)) * *d; // near / cos(off-axis angle)
   }
 };
 
