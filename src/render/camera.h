@@ -31,6 +31,12 @@ struct Camera {
   }
 };
 
+// Mitsuba's far clip: a camera ray's hit beyond the plane far_clip ahead of the camera is a
+// miss (the ray sees what lies behind it: the environment).
+inline bool beyond_far_clip(const Scene& s, const V3& p) {
+  return dot(p - s.camera_origin, s.camera_forward) > s.far_clip;
+}
+
 // Mitsuba's field of view along x for a film of the given aspect (width / height), from
 // the scene's fov and fov_axis (x, y, diagonal, smaller, larger). Degrees.
 double fov_x(const Scene& s, double aspect);

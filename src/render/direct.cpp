@@ -1,12 +1,13 @@
 // The `direct` integrator: emitter_samples light samples and bsdf_samples BSDF samples at
 // the first hit, combined with the power heuristic.
+#include "camera.h"
 #include "integrator.h"
 
 namespace nusselt::render {
 
 Rgb Integrator::direct(V3 o, V3 d, Sampler& smp, Workspace& ws) const {
   Hit h;
-  if (!intersect(s_, o, d, &h))
+  if (!intersect(s_, o, d, &h) || beyond_far_clip(s_, h.p))
     return s_.hide_emitters ? Rgb(0) : escaped(d, nullptr, nullptr, 0, 0, 0, true);
   Rgb L = s_.hide_emitters ? Rgb(0) : hit_emitter(h, d, nullptr, nullptr, 0, 0, 0, true);
   Shading sh;

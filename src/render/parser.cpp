@@ -333,6 +333,8 @@ std::shared_ptr<const Scene> parse(const std::string& text, const std::string& n
   }
   scene->scene_scale = sc;
   if (ctx.sensors == 0) default_sensor(ctx, root);
+  scene->camera_origin = scene->camera_to_world.point(V3(0));
+  scene->camera_forward = normalize(scene->camera_to_world.vector(V3(0, 0, 1)));
   scene->build_accel();
   // A -D the scene never declares nor uses is a typo, not a no-op. (Checked last, so that
   // errors in the scene itself come first and fuzzing still reaches build_accel.)

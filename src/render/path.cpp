@@ -2,6 +2,7 @@
 // (power heuristic) at every vertex, Russian roulette from rr_depth.
 #include <algorithm>
 
+#include "camera.h"
 #include "integrator.h"
 
 namespace nusselt::render {
@@ -19,7 +20,7 @@ Rgb Integrator::path(V3 o, V3 d, Sampler& smp, Workspace& ws) const {
     Hit h;
     const bool first = depth == 1;
     const Shading* from = first ? nullptr : &prev;
-    if (!intersect(s_, o, d, &h)) {
+    if (!intersect(s_, o, d, &h) || (first && beyond_far_clip(s_, h.p))) {
       if (!(first && s_.hide_emitters))
         L += beta * escaped(d, from, prev_cache, 1, prev_pdf, 1, prev_delta);
       break;

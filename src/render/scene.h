@@ -60,9 +60,12 @@ struct Scene {
   Mat4 camera_to_world;
   double fov = 46.7930; // degrees along fov_axis; Mitsuba's default: 50 mm on 35 mm film
   std::string fov_axis = "diagonal";
-  double near_clip = 1e-2, far_clip = 1e4;                         // Mitsuba's defaults
-  int width = 768, height = 576;                                   // the film
-  int crop_x = 0, crop_y = 0, crop_width = 768, crop_height = 576; // the image: a window of it
+  double near_clip = 1e-2, far_clip = 1e4; // Mitsuba's defaults
+  // camera_to_world's origin and unit +z, for the far clip
+  V3 camera_origin, camera_forward{0, 0, 1};
+  int width = 768, height = 576; // the film
+  // the image: a window of the film
+  int crop_x = 0, crop_y = 0, crop_width = 768, crop_height = 576;
   FilterKind filter = FilterKind::gaussian;
   SamplerKind sampler = SamplerKind::independent;
   int spp = 4;

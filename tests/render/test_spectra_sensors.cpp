@@ -275,6 +275,30 @@ TEST(Sensor, OrthographicNearClipAndCrop) {
       nr::SceneError);
 }
 
+TEST(Sensor, FarClipShowsWhatLiesBehind) {
+  // The plane 4 ahead under a constant sky 0.25: with far_clip 3 every camera ray sees the
+  // sky; with 5 the plane (albedo 0.5: about 0.125).
+  auto scene = [&](const char* far, const char* integrator) {
+    return load(
+        std::string("<integrator type=\"") + integrator + "\"/>" +
+        sensor(std::string(R"(<float name="fov" value="40"/><float name="far_clip" value=")") +
+                   far + R"("/>
+  <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>)",
+               6, 4) +
+        R"(<emitter type="constant"><rgb name="radiance" value="0.25"/></emitter>
+<shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
+  <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)");
+  };
+  nr::RenderOptions opt;
+  opt.threads = 1, opt.spp = 16;
+  for (const char* integrator : {"direct", "path"}) {
+    const nr::Image near = nr::render(*scene("3", integrator), opt).image;
+    for (float v : near.rgb) EXPECT_EQ(v, 0.25f) << integrator;
+    const nr::Image far = nr::render(*scene("5", integrator), opt).image;
+    EXPECT_NEAR(far.rgb[3 * (2 * 6 + 3)], 0.125, 0.04) << integrator;
+  }
+}
+
 TEST(Sensor, MitsubaDefaultsWithoutSensorOrIntegrator) {
   // No <integrator>: a path tracer (max_depth -1, rr_depth 5). No <sensor>: 45 degrees along
   // x, looking along +z from below the bounding box, at the distance that frames it.
