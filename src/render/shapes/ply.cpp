@@ -107,15 +107,15 @@ private:
   double read_ascii(Type t) {
     while (pos_ < b_.size() && std::isspace((unsigned char)b_[pos_])) ++pos_;
     if (pos_ >= b_.size()) throw Error{"truncated data"};
-    size_t e = pos_;
-    while (e < b_.size() && !std::isspace((unsigned char)b_[e])) ++e;
-    const std::string tok = b_.substr(pos_, e - pos_);
-    pos_ = e;
+    const char* s = b_.c_str() + pos_; // null-terminated: strtod stops at the end
     char* end = nullptr;
-    const double v = std::strtod(tok.c_str(), &end);
-    if (end == tok.c_str() || *end) throw Error{"cannot parse '" + tok.substr(0, 32) + "'"};
+    const double v = std::strtod(s, &end);
+    const size_t len = size_t(end - s);
+    if (len == 0 || (pos_ + len < b_.size() && !std::isspace((unsigned char)s[len])))
+      throw Error{"cannot parse '" + b_.substr(pos_, std::min<size_t>(32, b_.size() - pos_)) + "'"};
+    pos_ += len;
     if (t != Type::f32 && t != Type::f64 && v != std::floor(v))
-      throw Error{"integer property holds '" + tok.substr(0, 32) + "'"};
+      throw Error{"integer property holds '" + std::string(s, std::min<size_t>(len, 32)) + "'"};
     return v;
   }
   const std::string& b_;
