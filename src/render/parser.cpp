@@ -107,8 +107,6 @@ void add_mesh_file(xml::Ctx& ctx, pugi::xml_node n, xml::Props& p, const std::st
   }
   const size_t before = s->indices.size();
   add_mesh(*s, m, d, face_normals);
-  // d.uvs: one per vertex of d, in the order add_mesh appends them to s->positions (the
-  // materials' Shape::uvs takes them here).
   if (s->indices.size() == before) ctx.fail(fn, what + " file '" + path + "' has no triangles");
 }
 

@@ -71,6 +71,8 @@ static V3 transform_normal(const Mat4& m, V3 n) {
 void add_mesh(Shape& s, const Mat4& m, const MeshData& d, bool face_normals) {
   const size_t base = s.positions.size();
   add_mesh_triangles(s, m, d.positions, d.indices);
+  // d.uvs (one per d.positions[i], now s.positions[base + i]) are for Shape::uvs: wire
+  // them here, before the early return below.
   const bool smooth = !face_normals && !d.normals.empty();
   if (!smooth && s.normals.empty()) return;
   s.normals.resize(base, V3(0)); // earlier meshes of the shape without normals: flat
