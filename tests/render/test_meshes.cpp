@@ -200,7 +200,9 @@ TEST(Meshes, SmoothShadingFromVertexNormals) {
                            "f 1//1 2//2 3//3\n");
   const auto s = load(R"(<shape type="obj"><string name="filename" value="nusselt_tri.obj"/></shape>
 <shape type="obj"><string name="filename" value="nusselt_tri.obj"/><boolean name="face_normals" value="true"/>
-  <transform name="to_world"><translate z="-1"/></transform></shape>)");
+  <transform name="to_world"><translate z="-1"/></transform></shape>
+<shape type="obj"><string name="filename" value="nusselt_tri.obj"/><boolean name="flip_normals" value="true"/>
+  <transform name="to_world"><translate z="-2"/></transform></shape>)");
   nr::Hit h;
   const double u = 0.2, v = 0.3; // p = (1-u-v) p0 + u p1 + v p2
   ASSERT_TRUE(nr::intersect(*s, {u, v, 1}, {0, 0, -1}, &h));
@@ -214,6 +216,11 @@ TEST(Meshes, SmoothShadingFromVertexNormals) {
   ASSERT_TRUE(nr::intersect(*s, {u, v, -0.5}, {0, 0, -1}, &h));
   EXPECT_EQ(h.shape, 1);
   EXPECT_LT(nr::length(h.ns - h.n), 1e-12);
+  // flip_normals flips both.
+  ASSERT_TRUE(nr::intersect(*s, {u, v, -1.5}, {0, 0, -1}, &h));
+  EXPECT_EQ(h.shape, 2);
+  EXPECT_LT(nr::length(h.ns + want), 1e-5);
+  EXPECT_LT(nr::length(h.n - nr::V3(0, 0, -1)), 1e-12);
 }
 
 TEST(Meshes, ShapegroupInstances) {
