@@ -35,15 +35,16 @@ constexpr double kOffset = 1e-6; // ray origin offset, relative (about 8 float u
 template <bool kTransmits>
 [[gnu::always_inline]] inline bool fill_shading(const Scene& s, const Hit& h, V3 d, const Bsdf& b,
                                                 Shading* out) {
-  const double c = -dot(d, h.n);
+  const double c = -dot(d, h.ns); // the side: the shading normal's, as in Mitsuba
   if (c == 0 || (!kTransmits && !b.twosided && c < 0)) return false;
   Shading& sh = *out; // in place: a finished local copied out stalled on its own stores
   sh.p = h.p;
-  sh.ns = c > 0 ? h.n : -h.n;
-  sh.frame = Basis(kTransmits ? h.n : sh.ns);
+  sh.ns = c > 0 ? h.ns : -h.ns;
+  sh.frame = Basis(kTransmits ? h.ns : sh.ns);
   sh.bsdf = &b;
   const double eps = kOffset * std::max(max_comp(vmax(h.p, -h.p)), primitive_scale(s, h));
-  sh.sp = ShadingPoint{h.p + eps * sh.ns, sh.ns, h.shape};
+  const V3 ng = dot(d, h.n) < 0 ? h.n : -h.n; // offset off the geometry, on the viewer's side
+  sh.sp = ShadingPoint{h.p + eps * ng, sh.ns, h.shape};
   sh.wi_local = sh.frame.to_local(-d);
   if (kTransmits)
     sh.wi_local.z = std::copysign(std::max(std::abs(sh.wi_local.z), 1e-12), c);

@@ -23,9 +23,12 @@ struct Shading {
 inline bool same_side(const Shading& sh, const V3& w) {
   return !sh.bsdf->transmits() || dot(w, sh.sp.n) > 0;
 }
-// The origin of a ray leaving sh along w: offset to the side w leaves on.
+// The origin of a ray leaving sh along w: for transmitters, offset to the side of the
+// geometry w leaves on (sp.o is offset along the geometric normal, on the viewer's side).
 inline V3 ray_origin(const Shading& sh, const V3& w) {
-  return same_side(sh, w) ? sh.sp.o : sh.p - (sh.sp.o - sh.p);
+  if (!sh.bsdf->transmits()) return sh.sp.o;
+  const V3 off = sh.sp.o - sh.p;
+  return dot(w, off) >= 0 ? sh.sp.o : sh.p - off;
 }
 
 // The light set-ups of one shading point, built on first use and then reused by the light
