@@ -16,7 +16,8 @@ file(READ ${_default_scene} NUSSELT_DEFAULT_SCENE_XML)
 configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
 
 add_library(nusselt_render STATIC
-  accel.cpp bsdf.cpp bsdfs/dielectric.cpp bsdfs/microfacet.cpp image_io.cpp parser.cpp
+  accel.cpp bsdf.cpp bsdfs/dielectric.cpp bsdfs/mask.cpp bsdfs/microfacet.cpp image_io.cpp
+  parser.cpp
   parser_bsdf.cpp parser_mesh.cpp parser_xml.cpp parser_sensor.cpp parser_texture.cpp
   parser_emitter.cpp textures/texture.cpp textures/bitmap.cpp textures/checkerboard.cpp
   render.cpp sampler.cpp camera.cpp integrator.cpp direct.cpp path.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bsdfs/dielectric.h"
+#include "bsdfs/mask.h"
 #include "bsdfs/microfacet.h"
 
 namespace nusselt::render {
@@ -297,7 +298,7 @@ void Bsdf::finalize() {
 // caller's fresh 8-byte stores).
 Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
   // behind the twosided test, which one-sided BSDFs take anyway
-  if (b.twosided && __builtin_expect(b.transmits(), 0)) return dielectric_eval(b, wi_in, wo_in);
+  if (b.twosided && __builtin_expect(b.transmits(), 0)) return transmitter_eval(b, wi_in, wo_in);
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
   if (!orient(b, &wi, &wo) || wo.z <= 0) return Rgb(0);
   switch (b.kind) {
@@ -324,7 +325,7 @@ Rgb bsdf_eval(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
 }
 
 double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
-  if (b.twosided && __builtin_expect(b.transmits(), 0)) return dielectric_pdf(b, wi_in, wo_in);
+  if (b.twosided && __builtin_expect(b.transmits(), 0)) return transmitter_pdf(b, wi_in, wo_in);
   V3 wi{wi_in.x, wi_in.y, wi_in.z}, wo{wo_in.x, wo_in.y, wo_in.z};
   if (!orient(b, &wi, &wo) || wo.z <= 0) return 0;
   switch (b.kind) {
@@ -345,7 +346,7 @@ double bsdf_pdf(const Bsdf& b, const V3& wi_in, const V3& wo_in) {
 
 bool bsdf_sample(const Bsdf& b, const V3& wi_in, double u1, double ux, double uy, BsdfSample* out) {
   if (b.twosided && __builtin_expect(b.transmits(), 0))
-    return dielectric_sample(b, wi_in, u1, ux, uy, out);
+    return transmitter_sample(b, wi_in, u1, ux, uy, out);
   V3 wi{wi_in.x, wi_in.y, wi_in.z};
   const bool flip = b.twosided && wi.z < 0;
   if (flip) wi.z = -wi.z;

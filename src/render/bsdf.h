@@ -10,7 +10,7 @@ namespace nusselt::render {
 // Parameters given as textures: indices into Scene::textures (-1: the constant value).
 struct BsdfTextures {
   int reflectance = -1, diffuse_reflectance = -1, specular_reflectance = -1;
-  int specular_transmittance = -1, alpha = -1;
+  int specular_transmittance = -1, alpha = -1, opacity = -1;
 };
 
 struct Bsdf {
@@ -55,7 +55,11 @@ struct Bsdf {
   }
   // Scatters into both hemispheres: shaded in the frame of the geometric normal (wi.z < 0
   // from the inside); finalize() makes it twosided, no twosided wrapper may hold it.
-  bool transmits() const { return kind >= Kind::dielectric; }
+  bool transmits() const { return kind >= Kind::dielectric || masked; }
+  // mask (bsdfs/mask.cpp): this BSDF with `opacity`; the rest passes straight through.
+  bool masked = false;
+  double opacity = 1;
+  bool inner_twosided = false; // masked: whether the BSDF under the mask is twosided
 };
 
 struct BsdfSample {

@@ -76,6 +76,25 @@ int add_bsdf(xml::Ctx& ctx, pugi::xml_node n, const Bsdf& b) {
   return idx;
 }
 
+// <bsdf type="mask">: `opacity` (0.5, a texture allowed) over one nested BSDF.
+int parse_mask(xml::Ctx& ctx, pugi::xml_node n, xml::Props& p) {
+  xml::check_children(ctx, n, {"bsdf", "texture", "ref"});
+  pugi::xml_node inner;
+  int count = 0;
+  for (pugi::xml_node c : n.children("bsdf")) inner = c, ++count;
+  if (count != 1) ctx.fail(n, "<bsdf type=\"mask\"> needs exactly one nested <bsdf>");
+  Bsdf b = ctx.scene->bsdfs[size_t(parse_bsdf(ctx, inner))];
+  if (b.masked) ctx.fail(inner, "a mask inside a mask is not supported");
+  Textured tex{ctx, p, n, b, {}};
+  b.opacity = tex("opacity", Rgb(0.5), &b.textures.opacity).x;
+  if (!(b.opacity >= 0 && b.opacity <= 1)) ctx.fail(n, "'opacity' must be in [0, 1]");
+  check_texture_params(ctx, n, tex.asked);
+  p.finish();
+  b.inner_twosided = b.twosided;
+  b.masked = b.twosided = b.special = true;
+  return add_bsdf(ctx, n, b);
+}
+
 } // namespace
 
 int parse_bsdf(xml::Ctx& ctx, pugi::xml_node n) {
@@ -90,12 +109,18 @@ int parse_bsdf(xml::Ctx& ctx, pugi::xml_node n) {
     if (count != 1) ctx.fail(n, "<bsdf type=\"twosided\"> needs exactly one nested <bsdf>");
     const int i = parse_bsdf(ctx, inner);
     b = ctx.scene->bsdfs[size_t(i)];
-    if (b.transmits()) // as Mitsuba: a two-sided transmitter is meaningless
+    if (b.masked) { // twosided(mask(x)) is mask(twosided(x))
+      if (b.kind >= Bsdf::Kind::dielectric)
+        ctx.fail(inner, "<bsdf type=\"twosided\"> cannot wrap a transmissive BSDF");
+      b.inner_twosided = true;
+    } else if (b.transmits()) { // as Mitsuba: a two-sided transmitter is meaningless
       ctx.fail(inner, "<bsdf type=\"twosided\"> cannot wrap a transmissive BSDF");
+    }
     b.twosided = true;
     p.finish();
     return add_bsdf(ctx, n, b);
   }
+  if (type == "mask") return parse_mask(ctx, n, p);
   xml::check_children(ctx, n, {"texture", "ref"});
   Textured tex{ctx, p, n, b, {}};
   BsdfTextures& slots = b.textures;
@@ -137,7 +162,7 @@ int parse_bsdf(xml::Ctx& ctx, pugi::xml_node n) {
   } else {
     ctx.fail(n, "unknown BSDF plugin \"" + type +
                     "\" (supported: diffuse, conductor, roughconductor, plastic, roughplastic, "
-                    "dielectric, thindielectric, roughdielectric, twosided, null)");
+                    "dielectric, thindielectric, roughdielectric, twosided, mask, null)");
   }
   if (b.kind == Bsdf::Kind::roughconductor || b.kind == Bsdf::Kind::roughplastic ||
       b.kind == Bsdf::Kind::roughdielectric) {

@@ -381,4 +381,46 @@ TEST(Dielectric, RenderedSlabTransmitsFresnelSeries) {
   }
 }
 
+// ---- mask -----------------------------------------------------------------------------
+
+// A masked plane (opacity 0.3, diffuse 0.5 under it) between the camera and an emitter
+// behind it, nothing else: 70 % of the light passes (the plane's front sees no light), so
+// the pixels show 0.7 Le; eval and pdf carry the opacity.
+TEST(Mask, PassesOneMinusOpacity) {
+  const std::string xml = R"(<scene version="3.0.0">
+  <integrator type="path"><integer name="max_depth" value="8"/></integrator>
+  )" + nusselt_test::sensor_xml("0, 0, 10", "0, 1, 0", 10, 1024, 8, 8) +
+                          R"(
+  <shape type="rectangle"><transform name="to_world"><scale value="3"/></transform>
+    <bsdf type="mask"><float name="opacity" value="0.3"/><bsdf type="diffuse"/></bsdf>
+  </shape>
+  <shape type="rectangle">
+    <transform name="to_world"><scale value="20"/><translate value="0, 0, -5"/></transform>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+    <emitter type="area"><rgb name="radiance" value="1, 2, 4"/></emitter>
+  </shape>
+</scene>)";
+  const auto scene = nr::load_scene_string(xml, "mask.xml");
+  ASSERT_TRUE(scene->bsdfs[1].masked);
+  nr::RenderOptions o;
+  o.seed = 5;
+  const nr::Image im = nr::render(*scene, o).image;
+  const double T = 0.7, sigma = std::sqrt(T * (1 - T) / (64 * 1024));
+  const double Le[3] = {1, 2, 4};
+  for (int c = 0; c < 3; ++c) {
+    double mean = 0;
+    for (int i = 0; i < 64; ++i) mean += im.rgb[size_t(i) * 3 + size_t(c)] / 64;
+    EXPECT_NEAR(mean, Le[c] * T, Le[c] * 4.5 * sigma) << "channel " << c;
+  }
+  const nr::Bsdf& b = scene->bsdfs[1];
+  const nr::V3 wi = incident(0.6), wo{0, 0.6, 0.8};
+  EXPECT_NEAR(nr::bsdf_eval(b, wi, wo)[0], 0.3 * 0.5 / kPi * 0.8, 1e-12);
+  EXPECT_NEAR(nr::bsdf_pdf(b, wi, wo), 0.3 * 0.8 / kPi, 1e-12);
+  nr::BsdfSample s;
+  ASSERT_TRUE(nr::bsdf_sample(b, wi, 0.5, 0.3, 0.3, &s)); // u1 < 0.7: through
+  EXPECT_TRUE(s.delta);
+  EXPECT_NEAR(s.wo.z, -0.6, 1e-12);
+  EXPECT_NEAR(s.pdf, 0.7, 1e-12);
+}
+
 } // namespace

@@ -89,6 +89,7 @@ const Bsdf* resolve_textures(const Scene& s, const Bsdf& b, const Shape& shape, 
   if (t.specular_reflectance >= 0) c.specular_reflectance = at(t.specular_reflectance);
   if (t.specular_transmittance >= 0) c.specular_transmittance = at(t.specular_transmittance);
   if (t.alpha >= 0) c.alpha = std::max(1e-4, luminance(at(t.alpha)));
+  if (t.opacity >= 0) c.opacity = std::clamp(luminance(at(t.opacity)), 0.0, 1.0);
   return &c;
 }
 
