@@ -35,7 +35,7 @@ struct Ctx {
   std::map<std::string, int> bsdf_ids;
   std::map<std::string, pugi::xml_node> shapegroups; // id -> <shape type="shapegroup">
   int sensors = 0;                                   // <sensor> elements seen
-  std::map<std::string, int> texture_ids; // <texture id>: index in Scene::textures
+  std::map<std::string, int> texture_ids;            // <texture id>: index in Scene::textures
 
   // Parses `text` as a new source; malformed XML is reported at `file`:line.
   Source& add_source(const std::string& text, const std::string& file, const std::string& dir);

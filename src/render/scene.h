@@ -24,9 +24,9 @@ struct Shape {
   std::vector<V3> positions;
   std::vector<unsigned> indices; // 3 per triangle
   std::vector<V3> face_normals;
-  std::vector<V3> normals;      // per position (world space, unit; 0 = flat there), or empty
+  std::vector<V3> normals; // per position (world space, unit; 0 = flat there), or empty
   std::vector<std::array<double, 2>> uvs; // per position (u, v), as Mitsuba's; or empty
-  std::vector<double> area_cdf; // cumulative triangle areas (for area lights)
+  std::vector<double> area_cdf;           // cumulative triangle areas (for area lights)
   double area = 0;
   bool flip_normals = false;
   int bsdf = -1;     // index into Scene::bsdfs; -1 = null (invisible unless emitting)

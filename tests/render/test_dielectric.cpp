@@ -346,73 +346,56 @@ TEST(DielectricParser, ErrorsNameTheProblem) {
 
 // ---- a rendered slab ----------------------------------------------------------------------
 
-// A glass slab (a flattened cube) between the camera and a large emitting rectangle seen
-// head-on, nothing else: the pixels at the centre show Le (1 - r)^2 / (1 - r^2).
-TEST(Dielectric, RenderedSlabTransmitsFresnelSeries) {
-  const std::string xml = R"(<scene version="3.0.0">
-  <integrator type="path"><integer name="max_depth" value="40"/>
-    <integer name="rr_depth" value="100"/></integrator>
-)" + nusselt_test::sensor_xml("0, 0, 10", "0, 1, 0", 10, 1024, 8, 8) +
-                          R"(
-  <shape type="cube">
-    <transform name="to_world"><scale value="3, 3, 0.2"/></transform>
-    <bsdf type="dielectric"/>
-  </shape>
+// `front` between the camera (8 x 8 pixels, 1024 spp, fov 10, looking down -z from z = 10)
+// and a black emitter of radiance (1, 2, 4) facing it at z = -5, nothing else; the image's
+// mean per channel over Le, which must be the fraction T of paths that get through, within
+// the binomial error of 64 x 1024 paths each carrying Le or nothing.
+void expect_transmitted(const std::string& front, int max_depth, double T, double tol,
+                        nr::Bsdf* front_bsdf = nullptr) {
+  const std::string xml =
+      R"(<scene version="3.0.0"><integrator type="path"><integer name="max_depth" value=")" +
+      std::to_string(max_depth) + R"("/><integer name="rr_depth" value="100"/></integrator>)" +
+      nusselt_test::sensor_xml("0, 0, 10", "0, 1, 0", 10, 1024, 8, 8) + front + R"(
   <shape type="rectangle">
     <transform name="to_world"><scale value="20"/><translate value="0, 0, -5"/></transform>
     <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
     <emitter type="area"><rgb name="radiance" value="1, 2, 4"/></emitter>
-  </shape>
-</scene>)";
-  const auto scene = nr::load_scene_string(xml, "slab.xml");
+  </shape></scene>)";
+  const auto scene = nr::load_scene_string(xml, "front.xml");
+  if (front_bsdf) *front_bsdf = scene->bsdfs[1];
   nr::RenderOptions o;
   o.seed = 3;
   const nr::Image im = nr::render(*scene, o).image;
-  const double r = fresnel(1, 1.000277, 1.5046), T = (1 - r) * (1 - r) / (1 - r * r);
-  const double Le[3] = {1, 2, 4};
-  // near-normal rays (fov 10): cos >= 0.996, where R moves by < 1e-4; each path carries
-  // Le or nothing, so the mean of 64 x 1024 of them has the binomial error
   const double sigma = std::sqrt(T * (1 - T) / (64 * 1024));
-  for (int c = 0; c < 3; ++c) {
-    double mean = 0;
-    for (int y = 0; y < 8; ++y)
-      for (int x = 0; x < 8; ++x) mean += im.rgb[size_t(y * 8 + x) * 3 + size_t(c)] / 64;
-    EXPECT_NEAR(mean, Le[c] * T, Le[c] * (4.5 * sigma + 2e-4)) << "channel " << c;
-  }
-}
-
-// ---- mask -----------------------------------------------------------------------------
-
-// A masked plane (opacity 0.3, diffuse 0.5 under it) between the camera and an emitter
-// behind it, nothing else: 70 % of the light passes (the plane's front sees no light), so
-// the pixels show 0.7 Le; eval and pdf carry the opacity.
-TEST(Mask, PassesOneMinusOpacity) {
-  const std::string xml = R"(<scene version="3.0.0">
-  <integrator type="path"><integer name="max_depth" value="8"/></integrator>
-  )" + nusselt_test::sensor_xml("0, 0, 10", "0, 1, 0", 10, 1024, 8, 8) +
-                          R"(
-  <shape type="rectangle"><transform name="to_world"><scale value="3"/></transform>
-    <bsdf type="mask"><float name="opacity" value="0.3"/><bsdf type="diffuse"/></bsdf>
-  </shape>
-  <shape type="rectangle">
-    <transform name="to_world"><scale value="20"/><translate value="0, 0, -5"/></transform>
-    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
-    <emitter type="area"><rgb name="radiance" value="1, 2, 4"/></emitter>
-  </shape>
-</scene>)";
-  const auto scene = nr::load_scene_string(xml, "mask.xml");
-  ASSERT_TRUE(scene->bsdfs[1].masked);
-  nr::RenderOptions o;
-  o.seed = 5;
-  const nr::Image im = nr::render(*scene, o).image;
-  const double T = 0.7, sigma = std::sqrt(T * (1 - T) / (64 * 1024));
   const double Le[3] = {1, 2, 4};
   for (int c = 0; c < 3; ++c) {
     double mean = 0;
     for (int i = 0; i < 64; ++i) mean += im.rgb[size_t(i) * 3 + size_t(c)] / 64;
-    EXPECT_NEAR(mean, Le[c] * T, Le[c] * 4.5 * sigma) << "channel " << c;
+    EXPECT_NEAR(mean, Le[c] * T, Le[c] * (4.5 * sigma + tol)) << "channel " << c;
   }
-  const nr::Bsdf& b = scene->bsdfs[1];
+}
+
+// A glass slab (a flattened cube): (1 - r)^2 / (1 - r^2) of the light passes. Near-normal
+// rays (fov 10): cos >= 0.996, where R moves by < 1e-4.
+TEST(Dielectric, RenderedSlabTransmitsFresnelSeries) {
+  const double r = fresnel(1, 1.000277, 1.5046), T = (1 - r) * (1 - r) / (1 - r * r);
+  expect_transmitted(R"(<shape type="cube">
+    <transform name="to_world"><scale value="3, 3, 0.2"/></transform>
+    <bsdf type="dielectric"/></shape>)",
+                     40, T, 2e-4);
+}
+
+// ---- mask -----------------------------------------------------------------------------
+
+// A masked plane (opacity 0.3, diffuse 0.5 under it): 70 % of the light passes (the plane's
+// front sees no light); eval and pdf carry the opacity.
+TEST(Mask, PassesOneMinusOpacity) {
+  nr::Bsdf b;
+  expect_transmitted(R"(<shape type="rectangle"><transform name="to_world"><scale value="3"/>
+    </transform><bsdf type="mask"><float name="opacity" value="0.3"/><bsdf type="diffuse"/>
+    </bsdf></shape>)",
+                     8, 0.7, 0, &b);
+  ASSERT_TRUE(b.masked);
   const nr::V3 wi = incident(0.6), wo{0, 0.6, 0.8};
   EXPECT_NEAR(nr::bsdf_eval(b, wi, wo)[0], 0.3 * 0.5 / kPi * 0.8, 1e-12);
   EXPECT_NEAR(nr::bsdf_pdf(b, wi, wo), 0.3 * 0.8 / kPi, 1e-12);
