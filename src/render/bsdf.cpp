@@ -251,6 +251,7 @@ double rough_transmittance(const Bsdf& b, double mu) {
 
 void Bsdf::finalize() {
   alpha = std::max(alpha, 1e-4);
+  transmitter = kind >= Kind::dielectric || masked;
   special = textured || transmits();
   twosided = twosided || transmits();
   if (kind == Kind::plastic || kind == Kind::roughplastic) {

@@ -55,7 +55,8 @@ struct Bsdf {
   }
   // Scatters into both hemispheres: shaded in the frame of the geometric normal (wi.z < 0
   // from the inside); finalize() makes it twosided, no twosided wrapper may hold it.
-  bool transmits() const { return kind >= Kind::dielectric || masked; }
+  bool transmits() const { return transmitter; }
+  bool transmitter = false; // a dielectric or masked (set by finalize and the mask parser)
   // mask (bsdfs/mask.cpp): this BSDF with `opacity`; the rest passes straight through.
   bool masked = false;
   double opacity = 1;

@@ -15,7 +15,7 @@ bool is_diffuse(const Bsdf& b) {
 
 // Largest coordinate magnitude of the primitive hit: the scale of its rounding error (its
 // float vertices in Embree, the float ray origin), independent of the rest of the scene.
-double primitive_scale(const Scene& s, const Hit& h) {
+[[gnu::always_inline]] inline double primitive_scale(const Scene& s, const Hit& h) {
   const Shape& shape = s.shapes[size_t(h.shape)];
   if (shape.kind == Shape::Kind::sphere)
     return max_comp(vmax(shape.center, -shape.center)) + shape.radius;

@@ -91,7 +91,7 @@ int parse_mask(xml::Ctx& ctx, pugi::xml_node n, xml::Props& p) {
   check_texture_params(ctx, n, tex.asked);
   p.finish();
   b.inner_twosided = b.twosided;
-  b.masked = b.twosided = b.special = true;
+  b.masked = b.twosided = b.special = b.transmitter = true;
   return add_bsdf(ctx, n, b);
 }
 

@@ -10,6 +10,7 @@ namespace {
 Bsdf under(const Bsdf& b) {
   Bsdf c = b;
   c.masked = false, c.twosided = b.inner_twosided, c.opacity = 1;
+  c.transmitter = c.kind >= Bsdf::Kind::dielectric;
   return c;
 }
 
