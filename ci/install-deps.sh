@@ -7,6 +7,7 @@ packages=(
   libembree-dev libtbb-dev libopenexr-dev libstb-dev libpugixml-dev libtinyobjloader-dev
   libcli11-dev nlohmann-json3-dev libboost-math-dev
   pybind11-dev python3 python3-dev python3-numpy python3-matplotlib python3-pytest
+  python3-pip python3-venv python3-setuptools python3-wheel python3-build
   chromium valgrind
 )
 sudo=""

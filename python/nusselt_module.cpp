@@ -4,7 +4,8 @@
 // float64: the C++ API type, so results equal the C++ library and CLI bit for bit; by
 // default taken from the array arguments, as numpy does) and
 // releases the GIL while it loops. Bad shapes, NaN and invalid configurations raise
-// ValueError. See docs/python.md.
+// ValueError. With the renderer built, also render, rmse and report (render_bindings.cpp,
+// report_bindings.cpp; issue 32). See docs/python.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -18,6 +19,9 @@
 #include <nusselt/nusselt.h>
 
 #include "array_args.h"
+#ifdef NUSSELT_PY_HAVE_RENDER
+#include "bindings.h"
+#endif
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -283,4 +287,10 @@ PYBIND11_MODULE(nusselt, m) {
       },
       "direction"_a, "angular_radius"_a, "normals"_a, "directions"_a, "map"_a = "radial",
       "dtype"_a = from_args, "Inverse of sample_sun(): world directions -> u (..., 2).");
+
+#ifdef NUSSELT_PY_HAVE_RENDER
+  // The renderer and the report (issue 32).
+  bind_render(m);
+  bind_report(m);
+#endif
 }

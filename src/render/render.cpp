@@ -89,6 +89,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   ProgressBar progress("rendering", total_tiles, opt.progress); // draws only on a terminal
   const auto t0 = std::chrono::steady_clock::now();
 
+  const auto stopped = [&opt] { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); };
   auto body = [&](const tbb::blocked_range2d<int>& r) {
     Workspace ws = integ.make_workspace();
     for (LightCache& c : ws.cache)
@@ -101,6 +102,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
             Sampler smp(kind, uint32_t(spp), mix64(seed + 0x9E3779B97F4A7C15ULL * (pix + 1)));
             Rgb sum(0);
             for (int i = 0; i < spp; ++i) {
+              if ((i & 63) == 0 && stopped()) break;
               smp.start(uint32_t(i));
               const Vec2<double> u = smp.next2d();
               const Vec2<double> off =
@@ -132,6 +134,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   arena.execute(
       [&] { tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), body); });
   progress.finish();
+  if (stopped()) throw RenderStopped("render stopped");
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.samples = uint64_t(W) * uint64_t(H) * uint64_t(spp);
   return res;

@@ -1,6 +1,7 @@
 // nusselt::render — a small Mitsuba-3-XML-compatible direct/path tracer built on Embree 3
 // and TBB, whose sphere and sun lights are sampled by projected solid angle (nusselt core).
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -43,6 +44,10 @@ struct RenderOptions {
   bool pixel_centers = false; // one ray through each pixel centre (no filter jitter): two
                               // renders then differ only by light transport
   bool passes = false;        // also fill RenderResult::pixel_class and ::configurations
+  // When set, polled while rendering (every 64 samples of a pixel): once it reads true,
+  // each thread stops within 64 samples and render() throws RenderStopped (the Python
+  // module's Ctrl-C). The flag does not touch the random streams: images are unchanged.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // What the camera ray of a pixel centre sees (RenderOptions::passes), for per-region errors
@@ -86,6 +91,11 @@ struct RenderResult {
   // (indexed by its value) over the whole render.
   std::vector<PixelClass> pixel_class;
   std::vector<uint64_t> configurations;
+};
+
+// A render stopped through RenderOptions::cancel; its image is incomplete and not returned.
+struct RenderStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 RenderResult render(const Scene& scene, const RenderOptions& options);

@@ -119,6 +119,7 @@ public:
     ro.height = res_.height;
     ro.pixel_centers = pixel_centers;
     ro.passes = passes;
+    ro.cancel = o_.cancel;
     const double cpu0 = process_cpu_seconds();
     rd::RenderResult r = rd::render(scene_, ro);
     const double cpu = process_cpu_seconds() - cpu0;

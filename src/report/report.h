@@ -7,6 +7,7 @@
 // results.json, images, error maps, crops, convergence plots, maps. A filter-jittered
 // (anti-aliased) comparison at the largest spp is the secondary table.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -41,6 +42,9 @@ struct ReportOptions {
   int crop_count = 4;
   std::vector<CropRequest> crops; // replaces the automatic choice when given
   std::string command_line;       // recorded in results.json
+  // Passed to every render (render::RenderOptions::cancel): once true, the running or next
+  // render throws render::RenderStopped out of run_report (the Python module's Ctrl-C).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 constexpr int kDefaultSize = 256;
