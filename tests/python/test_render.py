@@ -86,7 +86,7 @@ def test_passes(cli, tmp_path):
     assert cls.shape == (32, 48) and cls.dtype == np.uint8
     assert cls.max() < len(nusselt.PIXEL_CLASSES)
     seen = {nusselt.PIXEL_CLASSES[c] for c in np.unique(cls)}
-    assert {"background", "emitter", "diffuse", "glossy"} <= seen, seen
+    assert {"emitter", "diffuse", "penumbra", "shadow", "glossy"} <= seen, seen  # no sky
     mask = r["emitter_mask"]
     assert mask.shape == (32, 48) and mask.dtype == bool
     emitter = cls == nusselt.PIXEL_CLASSES.index("emitter")
