@@ -53,7 +53,7 @@ std::map<std::string, std::string> defines_arg(const std::optional<py::dict>& de
 }
 
 // None: the built-in scene; a str starting with '<' (after blanks): XML text, whose relative
-// file references resolve against the current directory; else a path (str or os.PathLike).
+// file references resolve against the current directory; else a path (str, bytes, PathLike).
 std::shared_ptr<const rd::Scene> load_scene(const py::object& scene,
                                             const std::map<std::string, std::string>& defines) {
   std::string xml, path;
@@ -66,7 +66,7 @@ std::shared_ptr<const rd::Scene> load_scene(const py::object& scene,
     inline_xml = is_xml_text(s);
     (inline_xml ? xml : path) = s;
   } else {
-    path = py::str(py::module_::import("os").attr("fspath")(scene)).cast<std::string>();
+    path = py::module_::import("os").attr("fsdecode")(scene).cast<std::string>();
   }
   const char* name = scene.is_none() ? "<default scene>" : "<string>";
   py::gil_scoped_release nogil;

@@ -58,7 +58,7 @@ std::string report_py(const py::object& scene, const std::string& output_dir,
                       const std::map<std::string, py::object>& defines) {
   rp::ReportOptions o;
   if (!scene.is_none()) {
-    o.scene_path = py::str(py::module_::import("os").attr("fspath")(scene));
+    o.scene_path = py::module_::import("os").attr("fsdecode")(scene).cast<std::string>();
     require(!is_xml_text(o.scene_path),
             "report: scene must be None or a path (write XML text to a file first)");
   }

@@ -2,6 +2,7 @@
 writes float32 EXR, read back with nusselt.read_image); scenes as paths and as XML text;
 the passes; rmse equals the CLI's --reference numbers."""
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -72,6 +73,7 @@ def test_scene_file_and_xml_text(cli, tmp_path):
     from_path = nusselt.render(str(path), defines=defines, seed=5)
     assert from_path.shape == (24, 40, 3)
     same_bits(nusselt.render(path, defines=defines, seed=5), from_path)  # os.PathLike
+    same_bits(nusselt.render(os.fsencode(path), defines=defines, seed=5), from_path)  # bytes
     same_bits(nusselt.render("\n  " + xml, defines=defines, seed=5), from_path)  # XML text
     ref, _ = cli_render(cli, tmp_path, [str(path), "-D", "width=40", "-D", "height=24",
                                         "-D", "spp=2", "--seed", "5"])
