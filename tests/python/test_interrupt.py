@@ -1,11 +1,13 @@
 """Ctrl-C stops a long render (and a report) within a second: a timer thread sends SIGINT to
 this process during a render that would take minutes; KeyboardInterrupt follows, and the
-module renders again afterwards."""
+module renders again afterwards. And other Python threads run while a render runs (the GIL
+is released)."""
 import os
 import signal
 import threading
 import time
 
+import numpy as np
 import pytest
 
 import nusselt
@@ -64,3 +66,26 @@ def test_report_stops_within_a_second(interrupt_later, tmp_path):
     stopped = time.monotonic()
     assert sent and stopped - sent[0] < 1.0
 
+
+
+def test_other_threads_run_during_a_render():
+    # The GIL is released while rendering: this thread keeps ticking while another renders
+    # (from a thread that is not the main one, where no signal reaches the render).
+    done = threading.Event()
+    took = []
+
+    def work():
+        t0 = time.monotonic()
+        nusselt.render(None, spp=256, width=64, height=64)
+        took.append(time.monotonic() - t0)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    ticks = [time.monotonic()]
+    worker.start()
+    while not done.wait(0.002):
+        ticks.append(time.monotonic())
+    worker.join()
+    ticks.append(time.monotonic())
+    longest = np.diff(ticks).max()
+    assert longest < 0.25 * took[0], (longest, took[0])  # held, it would be all of took
