@@ -101,7 +101,7 @@ Image read_pfm(const std::string& path) {
   f.get();
   if (!f || (magic != "PF" && magic != "Pf") || w <= 0 || h <= 0 || scale == 0)
     throw std::runtime_error(path + ": not a PFM file");
-  if (long(w) * long(h) > (1L << 27)) throw std::runtime_error(path + ": PFM size out of range");
+  if (long(w) * long(h) > (1L << 26)) throw std::runtime_error(path + ": PFM size out of range");
   const int ch = magic == "PF" ? 3 : 1;
   std::vector<float> data(size_t(w) * size_t(h) * size_t(ch));
   f.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size() * sizeof(float)));
@@ -131,7 +131,7 @@ Image read_exr(const std::string& path) {
     const Imath::Box2i dw = file.header().dataWindow();
     Image im;
     const long w = long(dw.max.x) - dw.min.x + 1, h = long(dw.max.y) - dw.min.y + 1;
-    if (w < 1 || h < 1 || w * h > (1L << 27)) // a damaged header, not a real image
+    if (w < 1 || h < 1 || w * h > (1L << 26)) // 64 M texels: a damaged header here
       throw std::runtime_error("data window out of range");
     im.width = int(w), im.height = int(h);
     im.rgb.assign(size_t(im.width) * size_t(im.height) * 3, 0.f);

@@ -14,7 +14,9 @@
 namespace nusselt::render {
 namespace {
 
-constexpr long kMaxTexels = 1L << 27; // 128 M texels: larger headers are malformed here
+// 32 M texels (8192 x 4096): larger headers are refused (12 bytes a texel here, and stb's own
+// buffer), so that a lying header costs no more than ~0.8 GB
+constexpr long kMaxTexels = 1L << 25;
 
 double srgb_to_linear(double c) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
@@ -75,7 +77,9 @@ void load_with_stb(Texture* t, const std::string& path, bool raw, const std::str
   int w = 0, h = 0, ch = 0;
   if (!stbi_info_from_memory(data, len, &w, &h, &ch))
     fail(std::string("not a supported image (") + stbi_failure_reason() + ")");
-  if (w < 1 || h < 1 || long(w) * long(h) > kMaxTexels) fail("image size out of range");
+  if (w < 1 || h < 1 || long(w) * long(h) > kMaxTexels)
+    fail("image size " + std::to_string(w) + " x " + std::to_string(h) +
+         " out of range (at most 32 M texels)");
   const bool hdr = stbi_is_hdr_from_memory(data, len);
   const bool wide = stbi_is_16_bit_from_memory(data, len);
   std::unique_ptr<void, void (*)(void*)> pixels(nullptr, stbi_image_free);
