@@ -51,8 +51,8 @@ Lune lune_area_q(double alpha, double beta, double y) {
 
 TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   const double sun = 0.00465;
-  // above pi/4 the series below v = 1/2, the polynomial form below v = 1/sqrt(2) elsewhere, up
-  // to alpha = 1.445 (cos^2(alpha) = 1/64), the series beyond
+  // above pi/4 the series' polynomial below v = 1/2, the polynomial form below v = 1/sqrt(2)
+  // elsewhere, up to alpha = 1.445 (cos^2(alpha) = 1/64), the series beyond
   const std::vector<double> alphas = {sun,  0.05, 0.4,  0.7, 0.785, 0.9, 1.0, 1.047,
                                       1.08, 1.16, 1.27, 1.3, 1.45,  1.5, 1.55};
   // beta / alpha: lunes (beta < 0) and ellipse+lune (beta > 0) from thick to thin
@@ -61,9 +61,11 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
   // maps' lune inversions end, and the switches below
   const std::vector<double> fractions = {1e-6, 0.01, 0.1,   0.3,    0.45,    0.5,      0.55, 0.7,
                                          0.9,  0.99, 0.999, 0.9999, 0.99999, 0.999999, 1.0};
-  // lune_sweep's branches: v <= 1/2 and a^2 > 1/2, or v <= 1/sqrt(2) and cos^2(alpha) < 1/64:
-  // series; v <= 1/sqrt(2): polynomial; else the closed form (a^2 <= 3/4) or the regrouping
-  double worst_poly = 0, worst_series = 0, worst_closed = 0, worst_regrouping = 0;
+  // lune_sweep's branches: v <= 1/2 and a^2 > 1/2: the series' polynomial; v <= 1/sqrt(2) and
+  // cos^2(alpha) < 1/64: series; v <= 1/sqrt(2): polynomial; else the closed form (a^2 <= 3/4)
+  // or the regrouping
+  double worst_poly = 0, worst_series_poly = 0, worst_series = 0, worst_closed = 0,
+         worst_regrouping = 0;
   int compared = 0;
   for (double a : alphas)
     for (double r : ratios) {
@@ -87,7 +89,12 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double ulps = double(fabsq(q(got) - ref.area) / ref.area) / 2.220446049250313e-16;
         SCOPED_TRACE(testing::Message() << "alpha " << a << " beta " << b << " y " << y);
         const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay, w = v * v;
-        if (v <= 0.5 ? a2 > 0.5 : w <= 0.5 && g.cos2_alpha < 1.0 / 64) {
+        if (v <= 0.5 && a2 > 0.5) {
+          // the series' positive terms with h's polynomial coefficients (15 terms, divided
+          // differences by Estrin's scheme): measured <= 3.97 as the series was
+          EXPECT_LE(ulps, 8.0);
+          worst_series_poly = std::max(worst_series_poly, ulps);
+        } else if (v > 0.5 && w <= 0.5 && g.cos2_alpha < 1.0 / 64) {
           // positive series: measured <= 4.0 (2.5 before the near-cusp heights)
           EXPECT_LE(ulps, 8.0);
           worst_series = std::max(worst_series, ulps);
@@ -115,9 +122,10 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
       }
     }
   EXPECT_GT(compared, 400);
-  std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial), %.2f ulps (series), "
-              "%.2f ulps (closed form), %.2f ulps (regrouping)\n",
-              compared, worst_poly, worst_series, worst_closed, worst_regrouping);
+  std::printf("lune sweep area: %d heights, worst %.2f ulps (polynomial), %.2f ulps (series' "
+              "polynomial), %.2f ulps (series), %.2f ulps (closed form), %.2f ulps (regrouping)\n",
+              compared, worst_poly, worst_series_poly, worst_series, worst_closed,
+              worst_regrouping);
 }
 
 // The circular segment on a chord 2q (radial_map.h's lune sector area, every radial lune

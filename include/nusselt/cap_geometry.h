@@ -220,9 +220,12 @@ struct LuneSweep {
 // the integral of ellipse_circle_gap: kappa y + D(y, ay) - (ay^2 - ax) ay G(y/ay), with
 // D = ay^3 G(y/ay) - G(y) (stable_math.h). The v^3 terms of the two G cancel exactly, so D is
 // taken where possible from forms that never contain them (a = ay, v = y/ay, w = v^2):
-// - v <= 1/2, a^2 > 1/2, and v^2 <= 1/2 where cos^2(alpha) = 1 - a^2 < 1/64: D's positive
-//   series, G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) from the same loop (no arctan; at most 29
-//   terms below v = 1/2, 53 up to v^2 = 1/2);
+// - v <= 1/2, a^2 > 1/2: D's positive series with the Taylor coefficients of h replaced by
+//   those of its degree-14 polynomial, fifteen fixed terms by Estrin's scheme carried through
+//   divided differences (gap_polynomial_difference), G(v) = v^3/6 + v^5 h(v^2) from the same
+//   evaluation;
+// - 1/2 < v, v^2 <= 1/2 where cos^2(alpha) = 1 - a^2 < 1/64: D's positive series itself,
+//   G(v) = v^3/6 + sum C_k v^(2k+1)/(2k+1) from the same loop (no arctan; up to 53 terms);
 // - v^2 <= 1/2 elsewhere: G(v) - v^3/6 = v^5 h(v^2) (gap_polynomial), and the series of D
 //   summed in closed form: S_k = (1 - a^(2k-2)) / (1 - a^2) gives
 //   D = a^3 v^5 (h(v^2) - a^2 h(a^2 v^2)); h grows with w, so the difference keeps at least
@@ -239,12 +242,17 @@ NUSSELT_HOST_DEVICE inline LuneSweep lune_sweep(const CapGeometry& g, double y) 
   const double v = detail::min_of(1.0, y / g.ay);
   const double a2 = g.ay * g.ay, w = v * v, a3 = a2 * g.ay;
   if (w <= 0.5) { // a^2 w <= 1/2 too
-    // the series above a^2 = 1/2 below v = 1/2, and up to w = 1/2 where the polynomial's
+    // D's positive sum above a^2 = 1/2 below v = 1/2, and up to w = 1/2 where the polynomial's
     // difference would lose more than six bits (a -> 1)
     if (!(a2 > 0.5 && (v <= 0.5 || g.cos2_alpha < kPolynomialMinCos2))) {
       const double v5 = w * w * v, hv = gap_polynomial_to_half(w), gv = v * w / 6 + v5 * hv;
       const double d = a3 * v5 * (hv - a2 * gap_polynomial_to_half(a2 * w));
       return {g.kappa * y + d - g.ay2_minus_ax * g.ay * gv, v, gv};
+    }
+    if (v <= 0.5) { // D's series as a polynomial with the same positive terms
+      const GapDifference p = gap_polynomial_difference(w, a2);
+      const double v5 = w * w * v, gv = v * w / 6 + v5 * p.h;
+      return {g.kappa * y + g.cos2_alpha * a3 * v5 * p.q - g.ay2_minus_ax * g.ay * gv, v, gv};
     }
     if (g.cos2_alpha > 0) { // a = 1: D = 0, from the regrouping below
       const GapSeries sum = gap_series_sums(v, a2);

@@ -180,6 +180,60 @@ NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_upper(double w) {
   return 0x1.c35fca221dfd9p-6 + u * (0x1.7f10092f52ee1p-7 + u * q); // p0, p1
 }
 
+// A polynomial's values at x and y and its divided difference d = (p(x) - p(y)) / (x - y),
+// carried together through Estrin's scheme (x, y >= 0 and coefficients of one sign: every
+// operation adds positive terms, so d is computed without the difference it stands for).
+struct DividedValues {
+  double x, y, d;
+};
+
+// a + t^m b, given t^m as {x^m, y^m, (x^m - y^m) / (x - y)}: the product rule
+// (t^m b)[x, y] = x^m b[x, y] + (t^m)[x, y] b(y).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE DividedValues estrin_step(const DividedValues& a,
+                                                             const DividedValues& b,
+                                                             const DividedValues& m) {
+  return {a.x + m.x * b.x, a.y + m.y * b.y, a.d + m.x * b.d + m.d * b.y};
+}
+
+// c0 + c1 t at x and y, with its divided difference c1.
+NUSSELT_HOST_DEVICE NUSSELT_INLINE DividedValues linear_pair(double c0, double c1, double x,
+                                                             double y) {
+  return {c0 + c1 * x, c0 + c1 * y, c1};
+}
+
+// (t^m)^2 from t^m: (x^2m - y^2m) / (x - y) = (t^m)[x, y] (x^m + y^m).
+NUSSELT_HOST_DEVICE NUSSELT_INLINE DividedValues square_power(const DividedValues& m) {
+  return {m.x * m.x, m.y * m.y, m.d * (m.x + m.y)};
+}
+
+// h(w) and q = (h(w) - s h(s w)) / (1 - s) = h(w) + s w h[w, s w] for w in [0, 1/4] and s in
+// [0, 1], with h of degree 14 (tools/gap_polynomial.py 14: truncation below 2^-63.9 of h, so
+// that its divided difference, which Chebyshev truncation makes ~2^8 times less accurate
+// than its values, stays at q's rounding: tools/gap_difference_check.py). q is D(y, a) /
+// ((1 - a^2) a^3 v^5) with s = a^2: the series sum C_k v^(2k+1) S_k / (2k+1) of
+// gap_series_sums in 15 fixed terms (up to 29 there) and without its 1 - a^2 cancelling,
+// unlike h(w) - a^2 h(a^2 w) (gap_polynomial).
+struct GapDifference {
+  double h, q;
+};
+
+NUSSELT_HOST_DEVICE NUSSELT_INLINE GapDifference gap_polynomial_difference(double w, double s) {
+  const double x = w, y = s * w;
+  const DividedValues t2{x * x, y * y, x + y}, t4 = square_power(t2), t8 = square_power(t4);
+  const DividedValues e0 = linear_pair(0x1.999999999999ap-6, 0x1.2492492492491p-7, x, y);
+  const DividedValues e1 = linear_pair(0x1.1c71c71c71f8dp-8, 0x1.45d1745ce9fb5p-9, x, y);
+  const DividedValues e2 = linear_pair(0x1.9d89d8b31cd8ap-10, 0x1.1999968343580p-10, x, y);
+  const DividedValues e3 = linear_pair(0x1.93c456f4e03abp-11, 0x1.2d041cb1c919ep-11, x, y);
+  const DividedValues e4 = linear_pair(0x1.cfe274cdb44cfp-12, 0x1.664dbb4e645d8p-12, x, y);
+  const DividedValues e5 = linear_pair(0x1.4da5567afd6f4p-12, 0x1.392bdcb5a3013p-14, x, y);
+  const DividedValues e6 = linear_pair(0x1.456d8ec1d1f31p-11, -0x1.3419f88454317p-11, x, y);
+  const DividedValues e7{0x1.a984a22510feap-11, 0x1.a984a22510feap-11, 0};
+  const DividedValues f0 = estrin_step(e0, e1, t2), f1 = estrin_step(e2, e3, t2);
+  const DividedValues f2 = estrin_step(e4, e5, t2), f3 = estrin_step(e6, e7, t2);
+  const DividedValues p = estrin_step(estrin_step(f0, f1, t4), estrin_step(f2, f3, t4), t8);
+  return {p.x, p.x + y * p.d};
+}
+
 // h(w) for w in [0, 1/2], from the polynomial of its half.
 NUSSELT_HOST_DEVICE NUSSELT_INLINE double gap_polynomial_to_half(double w) {
   return w <= 0.25 ? gap_polynomial(w) : gap_polynomial_upper(w);
