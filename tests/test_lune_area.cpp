@@ -91,7 +91,7 @@ TEST(LuneArea, SweepAreaIsExactOnBothSidesOfTheSeriesSwitch) {
         const double v = std::min(1.0, y / g.ay), a2 = g.ay * g.ay, w = v * v;
         if (v <= 0.5 && a2 > 0.5) {
           // the series' positive terms with h's polynomial coefficients (15 terms, divided
-          // differences by Estrin's scheme): measured <= 3.97 as the series was
+          // differences by Estrin's scheme): measured <= 3.97, the series 3.91 on these heights
           EXPECT_LE(ulps, 8.0);
           worst_series_poly = std::max(worst_series_poly, ulps);
         } else if (v > 0.5 && w <= 0.5 && g.cos2_alpha < 1.0 / 64) {
