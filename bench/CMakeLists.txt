@@ -6,6 +6,12 @@ else()
   add_executable(nusselt_bench nusselt_bench.cpp)
   target_link_libraries(nusselt_bench PRIVATE nusselt::core nusselt::common benchmark::benchmark
     nusselt_warnings)
+  if(TARGET nusselt_render)
+    # issue 29: light trees against the number of lights
+    add_executable(nusselt_light_tree_bench light_tree_bench.cpp)
+    target_link_libraries(nusselt_light_tree_bench PRIVATE nusselt_render benchmark::benchmark
+      nusselt_warnings)
+  endif()
 endif()
 
 # Callgrind driver and Newton-iteration sweep (needs only valgrind's header).

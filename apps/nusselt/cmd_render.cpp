@@ -37,11 +37,12 @@ int cmd_render(int argc, char** argv) {
                      "else radial")
           ->check(CLI::IsMember({"cone", "parallel", "radial", "hybrid"}));
   app.add_option("--light-selection", selection,
-                 "how lights are chosen per emitter sample: all (every light), uniform, power or "
-                 "irradiance (by unoccluded Le F at the shading point); default: the scene's "
-                 "integrator 'light_selection' string, else irradiance with parallel/radial and "
-                 "power with cone")
-      ->check(CLI::IsMember({"all", "uniform", "power", "irradiance"}));
+                 "how lights are chosen per emitter sample: all (every light), uniform, power, "
+                 "irradiance (by unoccluded Le F at the shading point), bvh (pbrt-v4's light BVH) "
+                 "or tree (a light tree with bounds of Le F, exact in clusters of 8); default: "
+                 "the scene's integrator 'light_selection' string, else irradiance with "
+                 "parallel/radial and power with cone")
+      ->check(CLI::IsMember({"all", "uniform", "power", "irradiance", "bvh", "tree"}));
   app.add_flag("--pixel-center", pixel_center,
                "every camera ray through its pixel's centre, no filter jitter: two images then "
                "differ only by light transport");
@@ -93,6 +94,10 @@ int cmd_render(int argc, char** argv) {
       throw nusselt::cli::UsageError(e.what());
     }
     const nr::SceneInfo info = nr::scene_info(*scene);
+    if (info.emitters == 0)
+      throw nusselt::cli::UsageError(
+          (scene_path.empty() ? std::string("<default scene>") : scene_path) +
+          ": the scene has no emitters (nothing would be lit)");
     for (const std::string& wn : info.warnings) std::fprintf(stderr, "%s\n", wn.c_str());
     nr::RenderOptions opt;
     opt.spp = spp;

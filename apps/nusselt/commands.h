@@ -7,3 +7,4 @@ int cmd_render(int argc, char** argv);
 int cmd_report(int argc, char** argv);
 int cmd_plot_map(int argc, char** argv);
 int cmd_selftest(int argc, char** argv);
+int cmd_make_scene(int argc, char** argv);

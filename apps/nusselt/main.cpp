@@ -28,6 +28,7 @@ constexpr Command kCommands[] = {
     {"cap", cmd_cap, "print the geometry of a projected cap as JSON"},
     {"plot-map", cmd_plot_map, "draw the parallel or radial map of a configuration"},
     {"selftest", cmd_selftest, "adversarial sweep of every configuration boundary"},
+    {"make-scene", cmd_make_scene, "write a generated scene (many lights) as Mitsuba 3 XML"},
 };
 
 std::string version() {

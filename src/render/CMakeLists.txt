@@ -18,7 +18,7 @@ add_library(nusselt_render STATIC
   accel.cpp bsdf.cpp image_io.cpp parser.cpp parser_bsdf.cpp parser_mesh.cpp parser_xml.cpp
   render.cpp sampler.cpp camera.cpp integrator.cpp direct.cpp path.cpp
   lights/light.cpp lights/sphere.cpp lights/sun.cpp lights/mesh_area.cpp lights/point.cpp
-  lights/constant.cpp
+  lights/constant.cpp light_bounds.cpp light_tree.cpp scene_gen.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(nusselt_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${NUSSELT_STB_INCLUDE})

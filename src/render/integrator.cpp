@@ -39,21 +39,31 @@ double power_heuristic(double na, double pa, double nb, double pb) {
 }
 
 Integrator::Integrator(const Scene& s, Map map, LightSelection selection, bool count)
-    : s_(s), map_(map), selection_(selection), count_(count), lights_(make_lights(s, map)) {
+    : s_(s), map_(map), selection_(selection), count_(count), lights_(make_lights(s, map)),
+      weigh_(selection == LightSelection::irradiance || selection == LightSelection::tree) {
   double total = 0;
   for (size_t i = 0; i < lights_.size(); ++i) {
     if (lights_[i]->is_infinite()) infinite_.push_back(i);
     total += std::max(0.0, lights_[i]->power());
     power_cdf_.push_back(total);
   }
+  if (selection_ == LightSelection::bvh || selection_ == LightSelection::tree)
+    tree_ = std::make_unique<LightTree>(lights_, selection_ == LightSelection::bvh
+                                                     ? LightTree::Mode::bvh
+                                                     : LightTree::Mode::tree);
 }
 
 Workspace Integrator::make_workspace() const {
   Workspace ws;
   ws.configurations.assign(6, 0);
   for (LightCache& c : ws.cache) {
-    c.setups.resize(lights_.size());
-    c.cdf.resize(lights_.size());
+    c.sparse = bool(tree_);
+    if (c.sparse) {
+      c.slot.assign(lights_.size(), 0);
+    } else {
+      c.setups.resize(lights_.size());
+      c.cdf.resize(lights_.size());
+    }
   }
   return ws;
 }
@@ -81,15 +91,16 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
 // change (each call left out of line cost 1-2 % of a render's instructions with `all`).
 [[gnu::always_inline]] inline const LightSetup& Integrator::setup(LightCache& c, size_t light,
                                                                   const ShadingPoint& sp) const {
-  LightSetup& s = c.setups[light];
+  LightSetup& s = c.entry(light);
   if (!s.ready) {
+    c.touched.push_back(uint32_t(light));
     const Light& l = *lights_[light];
     const V3 n = sp.n;
     if (s.built && l.normal_only() && s.built_for.x == n.x && s.built_for.y == n.y &&
         s.built_for.z == n.z) {
       s.ready = true; // the same set-up, bit for bit
     } else {
-      l.prepare(sp, selection_ == LightSelection::irradiance, &s);
+      l.prepare(sp, weigh_, &s);
       s.ready = true, s.built = true, s.built_for = n;
     }
     if (c.configurations && s.configuration >= 0) ++c.configurations[s.configuration];
@@ -107,7 +118,12 @@ Integrator::sampling_setup(LightCache& c, size_t light, const ShadingPoint& sp) 
 // Out of line: the deferred set-ups are the rare case.
 [[gnu::noinline]] void Integrator::complete_setup(LightCache& c, size_t light,
                                                   const ShadingPoint& sp) const {
-  lights_[light]->complete(sp, &c.setups[light]);
+  lights_[light]->complete(sp, &c.entry(light));
+}
+
+double Integrator::weight(LightCache& c, size_t light, const ShadingPoint& sp) const {
+  const LightSetup& s = setup(c, light, sp);
+  return s.usable ? std::max(0.0, s.weight) : 0;
 }
 
 double Integrator::selection_pdf(LightCache& c, size_t light, const ShadingPoint& sp) const {
@@ -121,14 +137,16 @@ double Integrator::selection_pdf(LightCache& c, size_t light, const ShadingPoint
     const double total = power_cdf_.back(), lo = light ? power_cdf_[light - 1] : 0;
     return total > 0 ? (power_cdf_[light] - lo) / total : 0;
   }
+  case LightSelection::bvh:
+  case LightSelection::tree:
+    return tree_->pmf(sp, light, [&](size_t i) { return weight(c, i, sp); });
   case LightSelection::irradiance:
     break;
   }
   if (!c.weights_ready) {
     double total = 0;
     for (size_t i = 0; i < n; ++i) {
-      const LightSetup& s = setup(c, i, sp);
-      total += s.usable ? std::max(0.0, s.weight) : 0;
+      total += weight(c, i, sp);
       c.cdf[i] = total;
     }
     c.weights_ready = true;
@@ -146,6 +164,7 @@ bool Integrator::select(LightCache& c, const ShadingPoint& sp, double* u, size_t
     *light = i, *p = 1.0 / double(n), *u = std::min(x - double(i), 1 - 0x1p-53);
     return true;
   }
+  if (tree_) return tree_->select(sp, u, light, p, [&](size_t i) { return weight(c, i, sp); });
   if (selection_ == LightSelection::irradiance) selection_pdf(c, 0, sp); // builds the CDF
   const std::vector<double>& cdf = selection_ == LightSelection::power ? power_cdf_ : c.cdf;
   const double total = cdf[n - 1];

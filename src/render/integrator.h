@@ -1,9 +1,11 @@
 // The integrators (internal): light selection and MIS shared by `direct` (direct.cpp) and
 // `path` (path.cpp); the lights behind the interface in lights/light.h.
 #pragma once
+#include <deque>
 #include <memory>
 #include <vector>
 
+#include "light_tree.h"
 #include "lights/light.h"
 #include "sampler.h"
 
@@ -20,13 +22,38 @@ struct Shading {
 
 // The light set-ups of one shading point, built on first use and then reused by the light
 // samples and the BSDF samples' MIS pdfs; with irradiance selection also the selection CDF.
+// Dense (one set-up per light) or, for the light trees, sparse: a pool of set-ups and a
+// slot per light, so that a workspace costs 4 bytes per light rather than a set-up. Either
+// way reset() clears only the set-ups made since the last reset (`touched`).
 struct LightCache {
-  std::vector<LightSetup> setups;
+  std::vector<LightSetup> setups; // dense: one per light
+  std::deque<LightSetup> pool;    // sparse: the set-ups (a deque: references stay valid)
+  std::vector<uint32_t> slot;     // sparse: light -> pool index + 1 (0: none yet)
+  std::vector<uint32_t> touched;  // the lights set up since reset()
+  size_t pool_used = 0;
+  bool sparse = false;
   std::vector<double> cdf; // irradiance selection: cumulative weights
   bool weights_ready = false;
   uint64_t* configurations = nullptr; // counts per nusselt::Configuration, or null
+  LightSetup& entry(size_t light) {
+    if (!sparse) return setups[light];
+    uint32_t& k = slot[light];
+    if (!k) {
+      if (pool_used == pool.size()) pool.emplace_back();
+      k = uint32_t(++pool_used);
+      LightSetup& s = pool[k - 1];
+      s.ready = false, s.built = false;
+    }
+    return pool[k - 1];
+  }
   void reset() {
-    for (LightSetup& s : setups) s.ready = false;
+    if (sparse) {
+      for (uint32_t i : touched) slot[i] = 0;
+      pool_used = 0;
+    } else {
+      for (uint32_t i : touched) setups[i].ready = false;
+    }
+    touched.clear();
     weights_ready = false;
   }
 };
@@ -53,6 +80,8 @@ private:
   // The set-up, completed for sampling and pdfs (setup() may leave it deferred: its weight only).
   const LightSetup& sampling_setup(LightCache& c, size_t light, const ShadingPoint& sp) const;
   void complete_setup(LightCache& c, size_t light, const ShadingPoint& sp) const;
+  // The irradiance-selection weight of a light (0 where it cannot reach sp).
+  double weight(LightCache& c, size_t light, const ShadingPoint& sp) const;
   // Probability that the light sampling at sp picks `light` for one sample (1 for `all`).
   double selection_pdf(LightCache& c, size_t light, const ShadingPoint& sp) const;
   // Picks a light from u (u rescaled for re-use); false if no light can be picked.
@@ -74,6 +103,8 @@ private:
   std::vector<std::unique_ptr<Light>> lights_; // one per Scene::emitters entry, same order
   std::vector<size_t> infinite_;               // lights seen by escaping rays
   std::vector<double> power_cdf_;              // power selection
+  bool weigh_;                                 // set-ups with the irradiance weight
+  std::unique_ptr<LightTree> tree_;            // bvh and tree selection
 };
 
 double power_heuristic(double na, double pa, double nb, double pb);

@@ -3,6 +3,7 @@
 // parser_mesh.*.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -64,6 +65,9 @@ Emitter parse_emitter(xml::Ctx& ctx, pugi::xml_node n, int shape) {
   }
   p.finish();
   if (!finite(e.radiance)) ctx.fail(n, "emitter radiance is not finite");
+  if (std::min({e.radiance.x, e.radiance.y, e.radiance.z, e.intensity.x, e.intensity.y,
+                e.intensity.z, e.irradiance.x, e.irradiance.y, e.irradiance.z}) < 0)
+    ctx.fail(n, "emitter radiance, intensity or irradiance is negative");
   return e;
 }
 

@@ -30,12 +30,16 @@ const char* light_selection_name(LightSelection l) {
     return "power";
   case LightSelection::irradiance:
     return "irradiance";
+  case LightSelection::bvh:
+    return "bvh";
+  case LightSelection::tree:
+    return "tree";
   }
   return "all";
 }
 bool parse_light_selection(const std::string& s, LightSelection* out) {
   for (LightSelection l : {LightSelection::all, LightSelection::uniform, LightSelection::power,
-                           LightSelection::irradiance})
+                           LightSelection::irradiance, LightSelection::bvh, LightSelection::tree})
     if (s == light_selection_name(l)) return *out = l, true;
   return false;
 }

@@ -27,7 +27,10 @@ enum class SamplerKind { independent, stratified, sobol };
 //   power      one light per emitter sample, by emitted power
 //   irradiance one light per emitter sample, by its unoccluded irradiance Le F at the
 //              shading point (exact F for sphere and sun lights)
-enum class LightSelection { all, uniform, power, irradiance };
+//   bvh        one light per emitter sample, by pbrt-v4's BVHLightSampler (light tree)
+//   tree       one light per emitter sample, down the same tree by bounds of Le F, and by
+//              the exact Le F within clusters of up to 8 lights
+enum class LightSelection { all, uniform, power, irradiance, bvh, tree };
 // The default for a strategy: irradiance with the projected maps, power with the cone.
 LightSelection default_light_selection(Map strategy);
 

@@ -81,6 +81,37 @@ struct LightSetup {
   V3 built_for;
 };
 
+// What a light tree (light_tree.h) knows of a bounded light. The first fields are pbrt-v4's
+// LightBounds (Pharr, Jakob and Humphreys, pbrt-v4, lights.h): a box, the power phi, a cone
+// of emission normals (axis w, half-angle theta_o) and of emission about each normal
+// (theta_e), two-sidedness. The last two are ours, for `tree`'s bound on the irradiance
+// weight (LightSetup::weight) of the light at any point x of normal n:
+//   weight <= emission * min(1, 2 cos_max) / d_min^2, with d_min the distance from x to the
+//   box and cos_max the largest cos(n, w) over any sphere holding the box (docs/renderer.md);
+//   weight <= radiance * F(S) for any sphere S holding the box (inf where this does not hold);
+//   weight <= radiance_cap * pi (inf for point lights).
+struct LightBounds {
+  V3 lo, hi;
+  V3 w{0, 0, 1};
+  double phi = 0;
+  double cos_o = 1, cos_e = 0;
+  bool two_sided = false;
+  double emission = 0;
+  double radiance = std::numeric_limits<double>::infinity();
+  double radiance_cap = std::numeric_limits<double>::infinity();
+};
+
+// A cone of directions (pbrt-v4's DirectionCone): unit axis w, cos of its half-angle;
+// empty: cos_theta = inf.
+struct DirectionCone {
+  V3 w{0, 0, 1};
+  double cos_theta = std::numeric_limits<double>::infinity();
+};
+DirectionCone cone_union(const DirectionCone& a, const DirectionCone& b);
+// pbrt-v4's union of two LightBounds (a light of phi 0 adds nothing), and the sums and
+// maxima of ours.
+LightBounds bounds_union(const LightBounds& a, const LightBounds& b);
+
 class Light {
 public:
   virtual ~Light() = default;
@@ -106,6 +137,9 @@ public:
   // The set-up depends on the shading normal only (distant lights): shading points with
   // the same normal (a floor, a wall) share it.
   virtual bool normal_only() const { return false; }
+  // The light's bounds for the light trees; false for the infinite lights (sampled apart).
+  // A light of phi 0 is left out of the trees (it is never picked).
+  virtual bool bounds(LightBounds*) const { return false; }
 };
 
 std::vector<std::unique_ptr<Light>> make_lights(const Scene& scene, Map map);

@@ -28,6 +28,7 @@ public:
     }
     if (area > 0) centroid_ = centroid_ / area;
     for (const V3& q : shape_.positions) bound_ = std::max(bound_, length(q - centroid_));
+    for (size_t t = 0; t < tris; ++t) normals_ = cone_union(normals_, {shape_.face_normals[t], 1});
   }
 
   void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const override {
@@ -90,6 +91,22 @@ public:
 
   double power() const override { return mean(Le_) * kPi * shape_.area; }
 
+  // pbrt-v4's for a one-sided diffuse area light: the cone of its face normals, each
+  // emitting into its hemisphere, phi = max(Le) pi area. The box also holds the bounding
+  // sphere that the weight uses (about the centroid), so that the weight's own cosine bound
+  // stays within the tree's. Ours: weight <= mean(Le) 1.05 area cos_max / d^2 (the
+  // projected area seen along any direction is at most the area), and at most pi mean(Le).
+  bool bounds(LightBounds* b) const override {
+    b->lo = centroid_ - V3(bound_), b->hi = centroid_ + V3(bound_);
+    for (const V3& q : shape_.positions) b->lo = vmin(b->lo, q), b->hi = vmax(b->hi, q);
+    b->w = normals_.w, b->cos_o = std::max(-1.0, std::min(1.0, normals_.cos_theta));
+    b->cos_e = 0, b->two_sided = false;
+    b->phi = max_comp(Le_) * kPi * shape_.area;
+    b->emission = mean(Le_) * 1.05 * shape_.area;
+    b->radiance_cap = mean(Le_); // its weight is an estimate of F, not F: no radiance bound
+    return true;
+  }
+
 private:
   V3 vertex(size_t t, int k) const { return shape_.positions[shape_.indices[3 * t + size_t(k)]]; }
 
@@ -98,6 +115,7 @@ private:
   V3 centroid_;
   double bound_ = 0;
   double projected_[6] = {0, 0, 0, 0, 0, 0};
+  DirectionCone normals_;
 };
 
 } // namespace

@@ -31,6 +31,15 @@ public:
   }
   double power() const override { return mean(I_) * 4 * kPi; }
   bool is_delta() const override { return true; }
+  // pbrt-v4's: a point emitting everywhere (theta_o = pi, theta_e = pi/2), phi = 4 pi max(I).
+  // Ours: weight = mean(I) cos / d^2.
+  bool bounds(LightBounds* b) const override {
+    b->lo = b->hi = position_;
+    b->w = V3(0, 0, 1), b->cos_o = -1, b->cos_e = 0, b->two_sided = false;
+    b->phi = 4 * kPi * max_comp(I_);
+    b->emission = mean(I_);
+    return true;
+  }
 
 private:
   V3 position_;

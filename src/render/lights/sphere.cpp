@@ -65,6 +65,19 @@ public:
     return mean(Le_) * kPi * 4 * kPi * shape_.radius * shape_.radius;
   }
 
+  // pbrt-v4's for a diffuse area light on a sphere: normals in every direction (theta_o =
+  // pi), each emitting into its hemisphere (theta_e = pi/2), phi = max(Le) pi area. Ours:
+  // F <= pi sin^2(alpha) = pi r^2 / d^2, and the cap lies within any sphere holding the box.
+  bool bounds(LightBounds* b) const override {
+    const double r = shape_.radius;
+    b->lo = shape_.center - V3(r), b->hi = shape_.center + V3(r);
+    b->w = V3(0, 0, 1), b->cos_o = -1, b->cos_e = 0, b->two_sided = false;
+    b->phi = max_comp(Le_) * kPi * 4 * kPi * r * r;
+    b->emission = mean(Le_) * kPi * r * r;
+    b->radiance = b->radiance_cap = mean(Le_);
+    return true;
+  }
+
 private:
   ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const override {
     return ProjectedCap<double>::sphere(to_core(shape_.center), shape_.radius, to_core(sp.o),

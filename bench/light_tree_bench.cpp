@@ -1,0 +1,122 @@
+// nusselt_light_tree_bench (issue 29): the light trees against the number of lights, on the
+// many-lights scene (render/scene_gen.h) of N = 10 ... 10^5 sphere lights.
+//
+//   Select/<bvh|tree>/N   one selection at a shading point of the floor (a new point each
+//                         time): bvh's descent; tree's descent with the set-ups of the
+//                         clusters it weighs (no cache: each point is new)
+//   Render/<selection>/N  a whole render, 32 x 24 pixel centres x 4 spp, one thread, the
+//                         `direct` integrator with the radial map; counter ns_per_sample
+//   Load/N                XML parse + Embree build of the scene (scene_gen's text)
+// Counters: tree_bytes_per_light (the tree), cache_bytes_per_light (what one thread's
+// workspace holds per light with the trees: a slot in each of its two caches).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <integrator.h>
+#include <light_tree.h>
+#include <render.h>
+#include <scene.h>
+#include <scene_gen.h>
+
+namespace {
+
+namespace nr = nusselt::render;
+
+const std::string& scene_text(int n) {
+  static std::map<int, std::string> texts;
+  auto& t = texts[n];
+  if (t.empty()) t = nr::many_lights_scene_xml(n, 1, false);
+  return t;
+}
+
+const nr::Scene& scene(int n) {
+  static std::map<int, std::shared_ptr<const nr::Scene>> scenes;
+  auto& s = scenes[n];
+  if (!s) s = nr::load_scene_string(scene_text(n), "many");
+  return *s;
+}
+
+// Shading points on the floor in the camera's view, upward normals.
+std::vector<nr::ShadingPoint> floor_points() {
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<nr::ShadingPoint> p(4096);
+  for (nr::ShadingPoint& sp : p) sp = {nr::V3(5 * u(g), 4 * u(g), 1e-6), nr::V3(0, 0, 1), 0};
+  return p;
+}
+
+void bm_select(benchmark::State& state, nr::LightTree::Mode mode) {
+  const int n = int(state.range(0));
+  const auto lights = nr::make_lights(scene(n), nusselt::Map::radial);
+  const nr::LightTree tree(lights, mode);
+  const std::vector<nr::ShadingPoint> points = floor_points();
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u01(0, 1);
+  size_t i = 0;
+  for (auto _ : state) {
+    const nr::ShadingPoint& sp = points[i++ & 4095];
+    auto weight = [&](size_t l) {
+      nr::LightSetup s;
+      lights[l]->prepare(sp, true, &s);
+      return s.usable ? std::max(0.0, s.weight) : 0;
+    };
+    double x = u01(g), p = 0;
+    size_t light = 0;
+    benchmark::DoNotOptimize(tree.select(sp, &x, &light, &p, weight));
+    benchmark::DoNotOptimize(p);
+  }
+  state.counters["tree_bytes_per_light"] = double(tree.bytes()) / n;
+  state.counters["cache_bytes_per_light"] = 2.0 * sizeof(uint32_t);
+}
+
+void bm_render(benchmark::State& state, nr::LightSelection sel) {
+  const int n = int(state.range(0));
+  const nr::Scene& s = scene(n);
+  nr::RenderOptions o;
+  o.width = 32, o.height = 24, o.spp = 4, o.threads = 1, o.pixel_centers = true;
+  o.light_selection = sel;
+  uint64_t samples = 0;
+  for (auto _ : state) {
+    const nr::RenderResult r = nr::render(s, o);
+    samples += r.samples;
+    benchmark::DoNotOptimize(r.image.rgb.data());
+  }
+  state.counters["ns_per_sample"] = benchmark::Counter(
+      double(samples) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void bm_load(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const std::string& text = scene_text(n);
+  for (auto _ : state) benchmark::DoNotOptimize(nr::load_scene_string(text, "many"));
+  state.counters["us_per_light"] =
+      benchmark::Counter(double(n) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+                                               benchmark::Counter::kInvert);
+}
+
+void counts(benchmark::internal::Benchmark* b) {
+  for (int n : {10, 100, 1000, 10000, 100000}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK_CAPTURE(bm_select, bvh, nr::LightTree::Mode::bvh)->Apply(counts);
+BENCHMARK_CAPTURE(bm_select, tree, nr::LightTree::Mode::tree)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, bvh, nr::LightSelection::bvh)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, tree, nr::LightSelection::tree)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, uniform, nr::LightSelection::uniform)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, power, nr::LightSelection::power)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, irradiance, nr::LightSelection::irradiance)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_load)->Apply(counts)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
