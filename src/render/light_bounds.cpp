@@ -106,6 +106,10 @@ double pbrt_importance(const LightNode& b, V3 p, V3 n) {
 // emissions over that. Lights seen through one another give at most max(radiance) F(cap).
 NodeBounds node_bounds(const LightNode& b, V3 o, V3 n) {
   const V3 lo = lo_of(b), hi = hi_of(b), c = 0.5 * (lo + hi);
+  // the box wholly below the tangent plane: so is every light
+  double support = 0;
+  for (int k = 0; k < 3; ++k) support += ((n[k] > 0 ? hi[k] : lo[k]) - o[k]) * n[k];
+  if (!(support > 0)) return {0, 0};
   const V3 rv = hi - c, v = c - o;
   const double r2 = dot(rv, rv), d2 = dot(v, v);
   double cos_max = 1, F = kPi;
@@ -122,11 +126,16 @@ NodeBounds node_bounds(const LightNode& b, V3 o, V3 n) {
     const double e = std::max({0.0, lo[k] - o[k], o[k] - hi[k]});
     dm2 += e * e;
   }
+  // A point light's weight has no bound as o nears it. With o in the box of a node holding
+  // point lights (radiance_cap inf), the lights are taken to be at least half the bounding
+  // sphere's radius away: no longer a bound there, but finite, so that the node does not
+  // take every descent.
+  if (!(dm2 > 0) && std::isinf(b.radiance_cap)) dm2 = 0.25 * r2;
   NodeBounds r;
   r.sum = dm2 > 0 ? double(b.emission) * std::min(1.0, 2 * cos_max) / dm2 : kInf;
   const double by_radiance = std::isinf(b.radiance) ? kInf : double(b.radiance) * F;
   const double by_cap = std::isinf(b.radiance_cap) ? kInf : double(b.radiance_cap) * kPi;
-  // point lights close by: no bound, a large weight (the descent needs finite ones)
+  // coincident point lights with o among them: a large weight (the descent needs finite ones)
   r.seen = std::min({r.sum, by_radiance, by_cap, 1e30});
   return r;
 }

@@ -35,7 +35,8 @@ double pbrt_importance(const LightNode& node, V3 o, V3 n);
 // Ours, two bounds at o with normal n: `sum` of the irradiance weights of the node's lights
 // (inf where o is in the box), `seen` of each light's and of what they give together seen
 // through one another (min of `sum`, max mean(Le) F of the bounding sphere, pi max mean(Le);
-// at most 1e30).
+// at most 1e30). Not bounds for a node holding point lights with o in its box (there the
+// lights are taken to be half its radius away: light_bounds.cpp).
 struct NodeBounds {
   double sum = 0, seen = 0;
 };

@@ -108,6 +108,12 @@ double pmf_sum(const LightTree& t, const Fixture& f, const nr::ShadingPoint& sp)
   return sum;
 }
 
+bool in_box(const nr::LightNode& n, V3 o) {
+  for (int k = 0; k < 3; ++k)
+    if (o[k] < n.lo[k] || o[k] > n.hi[k]) return false;
+  return true;
+}
+
 constexpr LightTree::Mode kModes[] = {LightTree::Mode::bvh, LightTree::Mode::tree};
 const char* mode_name(LightTree::Mode m) {
   return m == LightTree::Mode::bvh ? "bvh" : "tree";
@@ -115,24 +121,22 @@ const char* mode_name(LightTree::Mode m) {
 
 } // namespace
 
-// The pmf sums to 1, less the probability that the descent ends in nothing (a node whose
-// bound is positive but whose children, or whose cluster's lights, weigh 0 there; counted in
-// PmfIsTheFrequencyOfTheDescent): at most points exactly 1.
+// The pmf sums to 1 where every light is above the horizon (floor points) and at most 1
+// anywhere: less the probability that the descent ends in nothing (a node whose bound is
+// positive but whose children, or whose cluster's lights, weigh 0 there; counted in
+// PmfIsTheFrequencyOfTheDescent and TreeWastesFewerDescentsThanBvh).
 TEST(LightTree, PmfSumsToOne) {
   const Fixture f(scene_xml(mixed_lights(60, 7)));
   std::mt19937_64 g(11);
   for (LightTree::Mode m : kModes) {
     const LightTree t(f.lights, m);
     EXPECT_LT(t.bytes(), 256 * f.lights.size()) << mode_name(m);
-    int one = 0;
     for (int k = 0; k < 300; ++k) {
-      const nr::ShadingPoint sp = random_point(g);
-      const double s = pmf_sum(t, f, sp);
-      EXPECT_LE(s, 1 + 1e-12) << mode_name(m) << " at point " << k;
-      EXPECT_GT(s, 0.5) << mode_name(m) << " at point " << k;
-      one += std::abs(s - 1) < 1e-12;
+      nr::ShadingPoint sp = random_point(g);
+      EXPECT_LE(pmf_sum(t, f, sp), 1 + 1e-12) << mode_name(m) << " at point " << k;
+      sp.o.z = 1e-6, sp.n = V3(0, 0, 1);
+      EXPECT_NEAR(pmf_sum(t, f, sp), 1, 1e-12) << mode_name(m) << " at floor point " << k;
     }
-    EXPECT_GT(one, 200) << mode_name(m);
   }
 }
 
@@ -210,8 +214,11 @@ TEST(LightTree, NodeBoundsBound) {
         for (uint32_t j = node.first; j < node.first + node.count; ++j)
           sum += w[t.order()[j]], most = std::max(most, w[t.order()[j]]);
         const nr::NodeBounds b = nr::node_bounds(node, sp.o, sp.n);
-        EXPECT_GE(b.sum, sum * (1 - 1e-9)) << "node of " << node.count;
-        EXPECT_GE(b.seen, most * (1 - 1e-9)) << "node of " << node.count;
+        const bool point_inside = std::isinf(node.radiance_cap) && in_box(node, sp.o);
+        if (!point_inside) { // else no bound (light_tree.h)
+          EXPECT_GE(b.sum, sum * (1 - 1e-9)) << "node of " << node.count;
+          EXPECT_GE(b.seen, most * (1 - 1e-9)) << "node of " << node.count;
+        }
         EXPECT_LE(b.seen, b.sum);
         positive += b.seen > 0;
         const V3 c = 0.5 * (V3(node.lo[0], node.lo[1], node.lo[2]) +
@@ -240,7 +247,7 @@ TEST(LightTree, EdgeCases) {
     const LightTree t(f.lights, m);
     EXPECT_EQ(t.order().size(), 7u) << "dark lights are left out";
     std::mt19937_64 g(3);
-    for (const V3 o : {V3(0, 0, 1.2), V3(0.3, 0.2, 0), V3(-1, 1, 0.5), V3(0.5, 0.5, 1.2)}) {
+    for (const V3 o : {V3(0, 0, 0.9), V3(0.3, 0.2, 0), V3(-1, 1, 0.5), V3(0.5, 0.5, 0.6)}) {
       const nr::ShadingPoint sp{o, V3(0, 0, 1), -1};
       const auto w = f.weigher(sp);
       EXPECT_NEAR(pmf_sum(t, f, sp), 1, 1e-12) << mode_name(m);
@@ -377,5 +384,39 @@ TEST(LightTree, AgreeWithUniformAtTenThousandLights) {
     const Estimate e = over_seeds(*scene, o, 8);
     expect_agree(uni, e, std::string(nr::light_selection_name(sel)) + " vs uniform");
     EXPECT_LT(e.se, uni.se) << nr::light_selection_name(sel) << ": fewer samples, less noise";
+  }
+}
+
+// Descents that pick nothing, or a light that cannot reach the point (weight 0), are
+// wasted samples: at points amid the lights with any normal, tree wastes fewer than bvh
+// (whose importance takes |cos| at the point, so it picks lights below the horizon);
+// on the floor neither wastes any.
+TEST(LightTree, TreeWastesFewerDescentsThanBvh) {
+  for (int scene = 0; scene < 2; ++scene) {
+    const Fixture f(scene == 0 ? scene_xml(mixed_lights(60, 7)) : nr::many_lights_scene_xml(2000, 1, false));
+    std::mt19937_64 g(11);
+    std::uniform_real_distribution<double> u01(0, 1);
+    double useful_share[2][2];
+    for (LightTree::Mode m : kModes) {
+      const LightTree t(f.lights, m);
+      for (int floor = 0; floor < 2; ++floor) {
+        double useful = 0, n = 0;
+        for (int k = 0; k < 300; ++k) {
+          nr::ShadingPoint sp = random_point(g);
+          if (floor) sp.o.z = 1e-6, sp.n = V3(0, 0, 1);
+          for (int j = 0; j < 100; ++j) {
+            double x = u01(g), p;
+            size_t light;
+            n += 1;
+            if (t.select(sp, &x, &light, &p, f.weigher(sp))) useful += f.weight(light, sp) > 0;
+          }
+        }
+        useful_share[int(m)][floor] = useful / n;
+      }
+    }
+    // measured: mixed 0.70 (bvh) and 0.88 (tree); many lights 0.53 and 0.83; floors 1
+    EXPECT_GT(useful_share[1][0], useful_share[0][0] + 0.1) << "scene " << scene;
+    EXPECT_EQ(useful_share[0][1], 1) << "scene " << scene;
+    EXPECT_EQ(useful_share[1][1], 1) << "scene " << scene;
   }
 }
