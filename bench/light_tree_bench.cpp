@@ -7,6 +7,7 @@
 //   Render/<selection>/N  a whole render, 32 x 24 pixel centres x 4 spp, one thread, the
 //                         `direct` integrator with the radial map; counter ns_per_sample
 //   Load/N                XML parse + Embree build of the scene (scene_gen's text)
+//   Build/N               the light tree alone (at the start of a render)
 // Counters: tree_bytes_per_light (the tree), cache_bytes_per_light (what one thread's
 // workspace holds per light with the trees: a slot in each of its two caches).
 #include <benchmark/benchmark.h>
@@ -94,9 +95,12 @@ void bm_load(benchmark::State& state) {
   const int n = int(state.range(0));
   const std::string& text = scene_text(n);
   for (auto _ : state) benchmark::DoNotOptimize(nr::load_scene_string(text, "many"));
-  state.counters["us_per_light"] =
-      benchmark::Counter(double(n) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                               benchmark::Counter::kInvert);
+}
+
+void bm_build(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const auto lights = nr::make_lights(scene(n), nusselt::Map::radial);
+  for (auto _ : state) benchmark::DoNotOptimize(nr::LightTree(lights, nr::LightTree::Mode::tree));
 }
 
 void counts(benchmark::internal::Benchmark* b) {
@@ -116,6 +120,7 @@ BENCHMARK_CAPTURE(bm_render, irradiance, nr::LightSelection::irradiance)
     ->Arg(1000)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(bm_load)->Apply(counts)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_build)->Apply(counts)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

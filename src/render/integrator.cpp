@@ -57,7 +57,8 @@ Workspace Integrator::make_workspace() const {
   Workspace ws;
   ws.configurations.assign(6, 0);
   for (LightCache& c : ws.cache) {
-    c.sparse = bool(tree_);
+    // sparse where a shading point sets up a few lights (all and irradiance set up all)
+    c.sparse = selection_ != LightSelection::all && selection_ != LightSelection::irradiance;
     if (c.sparse) {
       c.slot.assign(lights_.size(), 0);
     } else {

@@ -22,9 +22,11 @@ struct Shading {
 
 // The light set-ups of one shading point, built on first use and then reused by the light
 // samples and the BSDF samples' MIS pdfs; with irradiance selection also the selection CDF.
-// Dense (one set-up per light) or, for the light trees, sparse: a pool of set-ups and a
-// slot per light, so that a workspace costs 4 bytes per light rather than a set-up. Either
-// way reset() clears only the set-ups made since the last reset (`touched`).
+// Dense (one set-up per light: `all` and `irradiance`, which set up every light) or sparse
+// (the others): a pool of set-ups and a slot per light, so that a workspace costs 4 bytes
+// per light rather than a set-up (~500 bytes, which each workspace zeroed: uniform selection
+// spent 6 s of a 6.3 s render of 10^5 lights making workspaces). Either way reset() clears
+// only the set-ups made since the last reset (`touched`).
 struct LightCache {
   std::vector<LightSetup> setups; // dense: one per light
   std::deque<LightSetup> pool;    // sparse: the set-ups (a deque: references stay valid)

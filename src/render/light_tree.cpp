@@ -17,6 +17,7 @@ constexpr int kMaxCostDepth = 64; // deeper: median splits, so that no input rec
 
 struct Item {
   LightBounds b;
+  V3 centre; // of the box
   uint32_t light;
 };
 
@@ -24,16 +25,35 @@ V3 centre(const LightBounds& b) {
   return 0.5 * (b.lo + b.hi);
 }
 
-double cost(const LightBounds& b, V3 node_diag, int dim) {
-  if (!(b.phi > 0)) return 0;
+// bounds_union(into, b) in place, without the cone's trigonometry where either cone is the
+// whole sphere (spheres and points): the builder's inner loop.
+void grow(LightBounds& into, const LightBounds& b) {
+  if (!(b.phi > 0)) return;
+  if (!(into.phi > 0)) return (void)(into = b);
+  if (into.cos_o > -1 || b.cos_o > -1) return (void)(into = bounds_union(into, b));
+  into.lo = vmin(into.lo, b.lo), into.hi = vmax(into.hi, b.hi);
+  into.cos_e = std::min(into.cos_e, b.cos_e);
+  into.two_sided = into.two_sided || b.two_sided;
+  into.phi += b.phi, into.emission += b.emission;
+  into.radiance = std::max(into.radiance, b.radiance);
+  into.radiance_cap = std::max(into.radiance_cap, b.radiance_cap);
+}
+
+// pbrt-v4's M_omega: 4 pi for a cone of normals in every direction (theta_o = pi).
+double orientation_measure(const LightBounds& b) {
+  if (b.cos_o <= -1) return 4 * kPi;
   const double theta_o = std::acos(std::clamp(b.cos_o, -1.0, 1.0));
   const double theta_e = std::acos(std::clamp(b.cos_e, -1.0, 1.0));
   const double theta_w = std::min(theta_o + theta_e, kPi);
   const double sin_o = std::sqrt(std::max(0.0, 1 - b.cos_o * b.cos_o));
-  const double m_omega = 2 * kPi * (1 - b.cos_o) +
-                         kPi / 2 *
-                             (2 * theta_w * sin_o - std::cos(theta_o - 2 * theta_w) -
-                              2 * theta_o * sin_o + b.cos_o);
+  return 2 * kPi * (1 - b.cos_o) + kPi / 2 *
+                                       (2 * theta_w * sin_o - std::cos(theta_o - 2 * theta_w) -
+                                        2 * theta_o * sin_o + b.cos_o);
+}
+
+double cost(const LightBounds& b, V3 node_diag, int dim) {
+  if (!(b.phi > 0)) return 0;
+  const double m_omega = orientation_measure(b);
   const double kr = max_comp(node_diag) / node_diag[dim];
   const V3 d = b.hi - b.lo;
   const double area = 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
@@ -68,8 +88,8 @@ public:
     LightBounds all;
     V3 clo(std::numeric_limits<double>::infinity()), chi(-std::numeric_limits<double>::infinity());
     for (size_t i = start; i < end; ++i) {
-      all = bounds_union(all, items_[i].b);
-      clo = vmin(clo, centre(items_[i].b)), chi = vmax(chi, centre(items_[i].b));
+      grow(all, items_[i].b);
+      clo = vmin(clo, items_[i].centre), chi = vmax(chi, items_[i].centre);
     }
     const uint32_t index = uint32_t(nodes_.size());
     nodes_.push_back(make_node(all, uint32_t(start), uint32_t(end - start)));
@@ -93,8 +113,8 @@ private:
     const int dim = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
     std::nth_element(items_.begin() + long(start), items_.begin() + long(middle),
                      items_.begin() + long(end), [dim](const Item& a, const Item& b) {
-                       return centre(a.b)[dim] < centre(b.b)[dim] ||
-                              (centre(a.b)[dim] == centre(b.b)[dim] && a.light < b.light);
+                       return a.centre[dim] < b.centre[dim] ||
+                              (a.centre[dim] == b.centre[dim] && a.light < b.light);
                      });
     return middle;
   }
@@ -108,27 +128,32 @@ private:
       if (!(ext[dim] > 0)) continue;
       std::array<LightBounds, kBuckets> bucket{};
       for (size_t i = start; i < end; ++i) {
-        const int k = bucket_of(items_[i].b, dim, clo, ext);
-        bucket[size_t(k)] = bounds_union(bucket[size_t(k)], items_[i].b);
+        grow(bucket[size_t(bucket_of(items_[i].centre, dim, clo, ext))], items_[i].b);
+      }
+      // the cost of buckets [0, s] and of (s, kBuckets), by a sweep from each end
+      std::array<double, kBuckets> below{}, above{};
+      LightBounds b0, b1;
+      for (int k = 0; k < kBuckets - 1; ++k) {
+        grow(b0, bucket[size_t(k)]);
+        below[size_t(k)] = cost(b0, diag, dim);
+        grow(b1, bucket[size_t(kBuckets - 1 - k)]);
+        above[size_t(kBuckets - 2 - k)] = cost(b1, diag, dim);
       }
       for (int s = 0; s < kBuckets - 1; ++s) {
-        LightBounds b0, b1;
-        for (int k = 0; k <= s; ++k) b0 = bounds_union(b0, bucket[size_t(k)]);
-        for (int k = s + 1; k < kBuckets; ++k) b1 = bounds_union(b1, bucket[size_t(k)]);
-        const double c = cost(b0, diag, dim) + cost(b1, diag, dim);
+        const double c = below[size_t(s)] + above[size_t(s)];
         if (c > 0 && c < best) best = c, best_dim = dim, best_bucket = s;
       }
     }
     if (best_dim < 0) return start;
     const auto it = std::partition(items_.begin() + long(start), items_.begin() + long(end),
                                    [&](const Item& a) {
-                                     return bucket_of(a.b, best_dim, clo, ext) <= best_bucket;
+                                     return bucket_of(a.centre, best_dim, clo, ext) <= best_bucket;
                                    });
     return size_t(it - items_.begin());
   }
 
-  static int bucket_of(const LightBounds& b, int dim, V3 clo, V3 ext) {
-    const int k = int(kBuckets * ((centre(b)[dim] - clo[dim]) / ext[dim]));
+  static int bucket_of(V3 c, int dim, V3 clo, V3 ext) {
+    const int k = int(kBuckets * ((c[dim] - clo[dim]) / ext[dim]));
     return std::clamp(k, 0, kBuckets - 1);
   }
 
@@ -147,7 +172,7 @@ LightTree::LightTree(const std::vector<std::unique_ptr<Light>>& lights, Mode mod
       continue;
     }
     LightBounds b;
-    if (lights[i]->bounds(&b) && b.phi > 0) items.push_back({b, uint32_t(i)});
+    if (lights[i]->bounds(&b) && b.phi > 0) items.push_back({b, centre(b), uint32_t(i)});
   }
   if (items.empty()) return;
   nodes_.reserve(2 * items.size() - 1);
