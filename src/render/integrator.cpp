@@ -48,9 +48,8 @@ Integrator::Integrator(const Scene& s, Map map, LightSelection selection, bool c
     power_cdf_.push_back(total);
   }
   if (selection_ == LightSelection::bvh || selection_ == LightSelection::tree)
-    tree_ = std::make_unique<LightTree>(lights_, selection_ == LightSelection::bvh
-                                                     ? LightTree::Mode::bvh
-                                                     : LightTree::Mode::tree);
+    tree_ = std::make_unique<LightTree>(
+        lights_, selection_ == LightSelection::bvh ? LightTree::Mode::bvh : LightTree::Mode::tree);
 }
 
 Workspace Integrator::make_workspace() const {

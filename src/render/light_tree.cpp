@@ -71,7 +71,8 @@ float up(double x) {
 
 LightNode make_node(const LightBounds& b, uint32_t first, uint32_t count) {
   LightNode n;
-  for (int k = 0; k < 3; ++k) n.lo[k] = down(b.lo[k]), n.hi[k] = up(b.hi[k]), n.w[k] = float(b.w[k]);
+  for (int k = 0; k < 3; ++k)
+    n.lo[k] = down(b.lo[k]), n.hi[k] = up(b.hi[k]), n.w[k] = float(b.w[k]);
   n.phi = float(b.phi);
   n.cos_o = down(b.cos_o), n.cos_e = down(b.cos_e); // wider cones
   n.emission = up(b.emission), n.radiance = up(b.radiance), n.radiance_cap = up(b.radiance_cap);
@@ -145,10 +146,9 @@ private:
       }
     }
     if (best_dim < 0) return start;
-    const auto it = std::partition(items_.begin() + long(start), items_.begin() + long(end),
-                                   [&](const Item& a) {
-                                     return bucket_of(a.centre, best_dim, clo, ext) <= best_bucket;
-                                   });
+    const auto it = std::partition(
+        items_.begin() + long(start), items_.begin() + long(end),
+        [&](const Item& a) { return bucket_of(a.centre, best_dim, clo, ext) <= best_bucket; });
     return size_t(it - items_.begin());
   }
 

@@ -41,10 +41,10 @@ struct NodeBounds {
   double sum = 0, seen = 0;
 };
 NodeBounds node_bounds(const LightNode& node, V3 o, V3 n);
-// `seen`, the node's weight in `tree`: a bound of the irradiance weight (mean(Le) F) of every light of the node at o with
-// normal n, also of what they give together seen through one another; never above
-// pi max mean(Le) for area lights; 0 only where the node's bounding sphere lies wholly
-// below the horizon (light.h, LightBounds; docs/renderer.md).
+// `seen`, the node's weight in `tree`: a bound of the irradiance weight (mean(Le) F) of every light
+// of the node at o with normal n, also of what they give together seen through one another; never
+// above pi max mean(Le) for area lights; 0 only where the node's bounding sphere lies wholly below
+// the horizon (light.h, LightBounds; docs/renderer.md).
 double weight_bound(const LightNode& node, V3 o, V3 n);
 
 class LightTree {
@@ -129,7 +129,8 @@ bool LightTree::select(const ShadingPoint& sp, double* u, size_t* light, double*
                        Weight&& weight) const {
   const size_t ni = infinite_.size();
   double pr = 1;
-  const size_t top = pick(ni + 1, [&](size_t i) { return root_weight(i, sp, weight); }, u, &pr);
+  const size_t top = pick(
+      ni + 1, [&](size_t i) { return root_weight(i, sp, weight); }, u, &pr);
   if (top > ni) return false;
   if (top < ni) return *light = infinite_[top], *p = pr, true;
   uint32_t k = 0;
@@ -185,7 +186,8 @@ double LightTree::pmf(const ShadingPoint& sp, size_t light, Weight&& weight) con
   const LightNode& leaf = nodes_[k];
   if (mode_ == Mode::bvh) return k == 0 && !(pbrt_importance(leaf, sp.o, sp.n) > 0) ? 0 : pr;
   double sum = 0;
-  for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) sum += positive(weight(order_[i]));
+  for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i)
+    sum += positive(weight(order_[i]));
   const double wl = positive(weight(light));
   return sum > 0 ? pr * wl / sum : 0;
 }

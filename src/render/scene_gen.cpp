@@ -56,7 +56,9 @@ std::string many_lights_scene_xml(int count, uint64_t seed, bool sun) {
          "value=\"0.5\"/></bsdf></shape>\n",
          half, half, 0, 0, 0, 0, 0);
   Stream rng(seed * 0x2545F4914F6CDD1DULL + 1);
-  const double boxes[4][4] = {{-2.0, 1.0, 0.6, 0.6}, {1.5, -0.5, 0.4, 1.0}, {0.3, 2.2, 0.8, 0.3},
+  const double boxes[4][4] = {{-2.0, 1.0, 0.6, 0.6},
+                              {1.5, -0.5, 0.4, 1.0},
+                              {0.3, 2.2, 0.8, 0.3},
                               {-1.2, -1.8, 0.3, 0.5}}; // x, y, half width, half height
   for (const auto& b : boxes)
     append(&x,

@@ -60,6 +60,22 @@ if(TARGET nusselt)
   render_cli_test(bad_light_selection 2 "light-selection" render --light-selection random)
   render_cli_test(pixel_center 0 "[a-z]+ light selection" render --pixel-center --light-selection power
     --spp 1 --width 32 --height 24 -o ${_out}/pc.png)
+  # issue 29: light trees, generated scenes of many lights, and bad light input
+  render_cli_test(make_scene 0 "" make-scene many-lights --count 300 --seed 4 --sun
+    -o ${_out}/many_lights.xml)
+  set_tests_properties(render_cli.make_scene PROPERTIES FIXTURES_SETUP many_lights)
+  foreach(sel bvh tree)
+    render_cli_test(many_lights_${sel} 0 "${sel} light selection" render ${_out}/many_lights.xml
+      --light-selection ${sel} --spp 1 -D width=32 -D height=24 -o ${_out}/many_${sel}.exr)
+    set_tests_properties(render_cli.many_lights_${sel} PROPERTIES FIXTURES_REQUIRED many_lights)
+  endforeach()
+  render_cli_test(make_scene_kind 2 "make-scene: error: .*kind" make-scene few-lights -o ${_out}/x.xml)
+  render_cli_test(no_emitters 2 "nan_param\\.xml: the scene has no emitters" render
+    ${_data}/nan_param.xml -o ${_out}/keep.exr)
+  render_cli_test(negative_radiance 2 "negative_radiance\\.xml:4: emitter radiance, intensity or irradiance is negative"
+    render ${_data}/negative_radiance.xml -D L=-1 -o ${_out}/keep.exr)
+  render_cli_test(zero_radius 2 "nan_param\\.xml:4: sphere radius must be positive" render
+    ${_data}/nan_param.xml -D radius=0 -o ${_out}/keep.exr)
   render_cli_stdout_test(reference_json
     "^[{]\"light_sampling\":\"radial\",\"light_selection\":\"[a-z]+\",\"spp\":2,\"seconds\":[0-9.e+-]+,\"rmse\":[0-9.e+-]+,\"rmse_masked\":[0-9.e+-]+,\"masked_kept\":[0-9.e+-]+,\"mask\":\"[^\"]+\""
     render --spp 2 --width 2 --height 2 --reference ${_data}/ref_2x2.pfm -o ${_out}/ref_check.pfm -q)

@@ -16,9 +16,9 @@
 #include <scene_gen.h>
 
 namespace nr = nusselt::render;
-using nusselt::Map;
 using nr::LightTree;
 using nr::V3;
+using nusselt::Map;
 
 namespace {
 
@@ -221,8 +221,8 @@ TEST(LightTree, NodeBoundsBound) {
         }
         EXPECT_LE(b.seen, b.sum);
         positive += b.seen > 0;
-        const V3 c = 0.5 * (V3(node.lo[0], node.lo[1], node.lo[2]) +
-                            V3(node.hi[0], node.hi[1], node.hi[2]));
+        const V3 c =
+            0.5 * (V3(node.lo[0], node.lo[1], node.lo[2]) + V3(node.hi[0], node.hi[1], node.hi[2]));
         const double r = length(V3(node.hi[0], node.hi[1], node.hi[2]) - c);
         const double h = dot(c - sp.o, sp.n);
         straddling += std::abs(h) < r && length(c - sp.o) > r;
@@ -240,8 +240,8 @@ TEST(LightTree, NodeBoundsBound) {
 // zero power, a scene of only infinite lights and one of only dark lights.
 TEST(LightTree, EdgeCases) {
   std::string lights = sphere({0, 0, 1}, 0.5, 3) + sphere({2, 0, -1}, 0.2, 5); // 2nd: below
-  for (int i = 0; i < 5; ++i) lights += sphere({-1, 1, 1}, 0.1, 4);             // coincident
-  lights += sphere({1, 1, 1}, 0.2, 0) + sphere({1, -1, 1}, 0.2, 0);              // dark
+  for (int i = 0; i < 5; ++i) lights += sphere({-1, 1, 1}, 0.1, 4);            // coincident
+  lights += sphere({1, 1, 1}, 0.2, 0) + sphere({1, -1, 1}, 0.2, 0);            // dark
   const Fixture f(scene_xml(lights));
   for (LightTree::Mode m : kModes) {
     const LightTree t(f.lights, m);
@@ -268,7 +268,8 @@ TEST(LightTree, EdgeCases) {
       }
     }
   }
-  const Fixture only_infinite(scene_xml(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+  const Fixture only_infinite(
+      scene_xml(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
     <emitter type="directional"><vector name="direction" x="0" y="0" z="-1"/><float name="angle" value="1"/></emitter>)"));
   const Fixture dark(scene_xml(sphere({0, 0, 1}, 0.5, 0)));
   for (LightTree::Mode m : kModes) {
@@ -342,9 +343,9 @@ TEST(LightTree, SelectionsAgreeWithAll) {
       o.light_sampling = m, o.spp = 8, o.threads = 2, o.pixel_centers = true;
       o.light_selection = nr::LightSelection::all;
       const Estimate all = over_seeds(*scene, o, 6);
-      for (nr::LightSelection sel : {nr::LightSelection::uniform, nr::LightSelection::power,
-                                     nr::LightSelection::irradiance, nr::LightSelection::bvh,
-                                     nr::LightSelection::tree}) {
+      for (nr::LightSelection sel :
+           {nr::LightSelection::uniform, nr::LightSelection::power, nr::LightSelection::irradiance,
+            nr::LightSelection::bvh, nr::LightSelection::tree}) {
         o.light_selection = sel;
         const Estimate e = over_seeds(*scene, o, 6);
         const std::string what = std::string(nr::light_selection_name(sel)) + " vs all, " +
@@ -393,7 +394,8 @@ TEST(LightTree, AgreeWithUniformAtTenThousandLights) {
 // on the floor neither wastes any.
 TEST(LightTree, TreeWastesFewerDescentsThanBvh) {
   for (int scene = 0; scene < 2; ++scene) {
-    const Fixture f(scene == 0 ? scene_xml(mixed_lights(60, 7)) : nr::many_lights_scene_xml(2000, 1, false));
+    const Fixture f(scene == 0 ? scene_xml(mixed_lights(60, 7))
+                               : nr::many_lights_scene_xml(2000, 1, false));
     std::mt19937_64 g(11);
     std::uniform_real_distribution<double> u01(0, 1);
     double useful_share[2][2];

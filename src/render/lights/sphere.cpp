@@ -10,7 +10,8 @@ class SphereLight final : public CapLight {
 public:
   SphereLight(const Scene& scene, const Emitter& e, Map map)
       : CapLight(map, e.radiance), shape_index_(e.shape),
-        center_(scene.shapes[size_t(e.shape)].center), radius_(scene.shapes[size_t(e.shape)].radius),
+        center_(scene.shapes[size_t(e.shape)].center),
+        radius_(scene.shapes[size_t(e.shape)].radius),
         flip_normals_(scene.shapes[size_t(e.shape)].flip_normals) {}
 
   void prepare(const ShadingPoint& sp, bool need_weight, LightSetup* s) const override {
@@ -63,9 +64,7 @@ public:
     return dot(w, h.n) < 0 ? Le_ : Rgb(0);
   }
 
-  double power() const override {
-    return mean(Le_) * kPi * 4 * kPi * radius_ * radius_;
-  }
+  double power() const override { return mean(Le_) * kPi * 4 * kPi * radius_ * radius_; }
 
   // pbrt-v4's for a diffuse area light on a sphere: normals in every direction (theta_o =
   // pi), each emitting into its hemisphere (theta_e = pi/2), phi = max(Le) pi area. Ours:
@@ -82,8 +81,8 @@ public:
 
 private:
   ProjectedCap<double> make_cap(const ShadingPoint& sp, Map map) const override {
-    return ProjectedCap<double>::sphere(to_core(center_), radius_, to_core(sp.o),
-                                        to_core(sp.n), map);
+    return ProjectedCap<double>::sphere(to_core(center_), radius_, to_core(sp.o), to_core(sp.n),
+                                        map);
   }
 
   // The irradiance weight of a fully visible sphere seen from outside, before any cap.
