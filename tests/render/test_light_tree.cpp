@@ -15,23 +15,22 @@
 #include <render.h>
 #include <scene_gen.h>
 
+#include "test_estimates.h"
+
 namespace nr = nusselt::render;
 using nr::LightTree;
 using nr::V3;
 using nusselt::Map;
+using nusselt_test::Estimate;
+using nusselt_test::expect_agree;
+using nusselt_test::mean_over_seeds;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
 std::string sphere(V3 c, double r, double L) {
-  char b[400];
-  std::snprintf(b, sizeof b,
-                "<shape type=\"sphere\"><point name=\"center\" x=\"%.17g\" y=\"%.17g\" "
-                "z=\"%.17g\"/><float name=\"radius\" value=\"%.17g\"/><emitter type=\"area\">"
-                "<rgb name=\"radiance\" value=\"%.17g\"/></emitter></shape>",
-                c.x, c.y, c.z, r, L);
-  return b;
+  return nusselt_test::sphere_light_xml(c.x, c.y, c.z, r, L);
 }
 
 // Sphere lights of random size and power over the floor, a mesh light, a point light, a sun
@@ -299,36 +298,6 @@ TEST(LightTree, FewLightsAreIrradianceSelection) {
   }
 }
 
-namespace {
-
-double image_mean(const nr::Image& im) {
-  double m = 0;
-  for (float v : im.rgb) m += v;
-  return m / double(im.rgb.size());
-}
-struct Estimate {
-  double mean = 0, se = 0;
-};
-Estimate over_seeds(const nr::Scene& s, nr::RenderOptions o, int seeds) {
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < seeds; ++i) {
-    o.seed = 4000 + uint64_t(i);
-    const double m = image_mean(nr::render(s, o).image);
-    sum += m, sum2 += m * m;
-  }
-  Estimate e;
-  e.mean = sum / seeds;
-  e.se = std::sqrt(std::max(0.0, sum2 / seeds - e.mean * e.mean) / (seeds - 1));
-  return e;
-}
-void expect_agree(const Estimate& a, const Estimate& b, const std::string& what) {
-  const double z = std::abs(a.mean - b.mean) / std::sqrt(a.se * a.se + b.se * b.se + 1e-300);
-  EXPECT_LT(z, 4.5) << what << ": " << a.mean << " +- " << a.se << " vs " << b.mean << " +- "
-                    << b.se;
-}
-
-} // namespace
-
 // Every selection converges to `all` on the mixed lights (sphere, mesh, point, sun,
 // constant environment), with and without MIS, direct and path, cone and radial.
 TEST(LightTree, SelectionsAgreeWithAll) {
@@ -342,12 +311,12 @@ TEST(LightTree, SelectionsAgreeWithAll) {
       nr::RenderOptions o;
       o.light_sampling = m, o.spp = 8, o.threads = 2, o.pixel_centers = true;
       o.light_selection = nr::LightSelection::all;
-      const Estimate all = over_seeds(*scene, o, 6);
+      const Estimate all = mean_over_seeds(*scene, o, 6, 4000);
       for (nr::LightSelection sel :
            {nr::LightSelection::uniform, nr::LightSelection::power, nr::LightSelection::irradiance,
             nr::LightSelection::bvh, nr::LightSelection::tree}) {
         o.light_selection = sel;
-        const Estimate e = over_seeds(*scene, o, 6);
+        const Estimate e = mean_over_seeds(*scene, o, 6, 4000);
         const std::string what = std::string(nr::light_selection_name(sel)) + " vs all, " +
                                  nusselt::map_name(m) + ", " + integrator;
         expect_agree(all, e, what);
@@ -379,10 +348,10 @@ TEST(LightTree, AgreeWithUniformAtTenThousandLights) {
   nr::RenderOptions o;
   o.threads = 2, o.pixel_centers = true;
   o.light_selection = nr::LightSelection::uniform, o.spp = 2048;
-  const Estimate uni = over_seeds(*scene, o, 8);
+  const Estimate uni = mean_over_seeds(*scene, o, 8, 4000);
   for (nr::LightSelection sel : {nr::LightSelection::bvh, nr::LightSelection::tree}) {
     o.light_selection = sel, o.spp = 256;
-    const Estimate e = over_seeds(*scene, o, 8);
+    const Estimate e = mean_over_seeds(*scene, o, 8, 4000);
     expect_agree(uni, e, std::string(nr::light_selection_name(sel)) + " vs uniform");
     EXPECT_LT(e.se, uni.se) << nr::light_selection_name(sel) << ": fewer samples, less noise";
   }

@@ -15,6 +15,7 @@
 #include <nusselt/cap_geometry.h>
 #include <render.h>
 
+#include "test_estimates.h"
 #include "test_integrals.h"
 
 namespace nr = nusselt::render;
@@ -58,13 +59,7 @@ V plane_point(int x, int y) {
 }
 
 std::string sphere_light(V c, double r, double L) {
-  char b[400];
-  std::snprintf(b, sizeof b,
-                "<shape type=\"sphere\"><point name=\"center\" x=\"%.17g\" y=\"%.17g\" "
-                "z=\"%.17g\"/><float name=\"radius\" value=\"%.17g\"/><emitter type=\"area\">"
-                "<rgb name=\"radiance\" value=\"%.17g\"/></emitter></shape>",
-                c.x, c.y, c.z, r, L);
-  return b;
+  return sphere_light_xml(c.x, c.y, c.z, r, L);
 }
 
 nr::RenderOptions opts(Map m, int spp, uint64_t seed = 1) {
@@ -74,35 +69,6 @@ nr::RenderOptions opts(Map m, int spp, uint64_t seed = 1) {
   o.seed = seed;
   o.threads = 2;
   return o;
-}
-
-double image_mean(const nr::Image& im) {
-  double m = 0;
-  for (float v : im.rgb) m += v;
-  return m / double(im.rgb.size());
-}
-
-struct Estimate {
-  double mean = 0, se = 0;
-};
-Estimate mean_over_seeds(const nr::Scene& s, nr::RenderOptions o, int seeds) {
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < seeds; ++i) {
-    o.seed = 2000 + uint64_t(i);
-    const double m = image_mean(nr::render(s, o).image);
-    sum += m, sum2 += m * m;
-  }
-  Estimate e;
-  e.mean = sum / seeds;
-  e.se = std::sqrt(std::max(0.0, sum2 / seeds - e.mean * e.mean) / (seeds - 1));
-  return e;
-}
-
-// Two independent estimates agree: |a - b| < 4.5 standard errors.
-void expect_agree(const Estimate& a, const Estimate& b, const std::string& what) {
-  const double z = std::abs(a.mean - b.mean) / std::sqrt(a.se * a.se + b.se * b.se + 1e-300);
-  EXPECT_LT(z, 4.5) << what << ": " << a.mean << " +- " << a.se << " vs " << b.mean << " +- "
-                    << b.se;
 }
 
 // Issue 11.1: a sphere light over the floor and one object 20,000 units away. The ray
