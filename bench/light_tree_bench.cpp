@@ -4,13 +4,17 @@
 //   Select/<bvh|tree>/N   one selection at a shading point of the floor (a new point each
 //                         time): bvh's descent; tree's descent with the set-ups of the
 //                         clusters it weighs (no cache: each point is new)
-//   Render/<selection>/N  a whole render, 32 x 24 pixel centres x 4 spp, one thread, the
-//                         `direct` integrator with the radial map; counter ns_per_sample
+//   Render/<selection>/N  whole renders, 32 x 24 pixel centres, one thread, the `direct`
+//                         integrator with the radial map: the CPU time of 8 spp, as the
+//                         difference of a 10 spp and a 2 spp render (the set-up of lights
+//                         and tree is Build); counter ns_per_sample
 //   Load/N                XML parse + Embree build of the scene (scene_gen's text)
 //   Build/N               the light tree alone (at the start of a render)
 // Counters: tree_bytes_per_light (the tree), cache_bytes_per_light (what one thread's
 // workspace holds per light with the trees: a slot in each of its two caches).
 #include <benchmark/benchmark.h>
+
+#include <ctime>
 
 #include <map>
 #include <memory>
@@ -75,20 +79,36 @@ void bm_select(benchmark::State& state, nr::LightTree::Mode mode) {
   state.counters["cache_bytes_per_light"] = 2.0 * sizeof(uint32_t);
 }
 
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// The process's CPU time of a render at 10 spp less that at 2 spp, over the samples between:
+// the render loop alone (no set-up of lights and tree, no workspaces), and CPU time, not wall
+// time, which other processes on a shared machine stretch.
 void bm_render(benchmark::State& state, nr::LightSelection sel) {
   const int n = int(state.range(0));
   const nr::Scene& s = scene(n);
   nr::RenderOptions o;
-  o.width = 32, o.height = 24, o.spp = 4, o.threads = 1, o.pixel_centers = true;
+  o.width = 32, o.height = 24, o.threads = 1, o.pixel_centers = true;
   o.light_selection = sel;
-  uint64_t samples = 0;
+  double seconds = 0, samples = 0;
   for (auto _ : state) {
-    const nr::RenderResult r = nr::render(s, o);
-    samples += r.samples;
-    benchmark::DoNotOptimize(r.image.rgb.data());
+    double dt = 0, ds = 0;
+    for (int spp : {2, 10}) {
+      o.spp = spp;
+      const double t0 = cpu_seconds();
+      const nr::RenderResult r = nr::render(s, o);
+      const double t = cpu_seconds() - t0;
+      benchmark::DoNotOptimize(r.image.rgb.data());
+      dt = spp == 2 ? -t : dt + t, ds = spp == 2 ? -double(r.samples) : ds + double(r.samples);
+    }
+    state.SetIterationTime(std::max(0.0, dt));
+    seconds += dt, samples += ds;
   }
-  state.counters["ns_per_sample"] = benchmark::Counter(
-      double(samples) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_sample"] = 1e9 * seconds / samples;
 }
 
 void bm_load(benchmark::State& state) {
@@ -110,15 +130,16 @@ void counts(benchmark::internal::Benchmark* b) {
 
 BENCHMARK_CAPTURE(bm_select, bvh, nr::LightTree::Mode::bvh)->Apply(counts);
 BENCHMARK_CAPTURE(bm_select, tree, nr::LightTree::Mode::tree)->Apply(counts);
-BENCHMARK_CAPTURE(bm_render, bvh, nr::LightSelection::bvh)->Apply(counts);
-BENCHMARK_CAPTURE(bm_render, tree, nr::LightSelection::tree)->Apply(counts);
-BENCHMARK_CAPTURE(bm_render, uniform, nr::LightSelection::uniform)->Apply(counts);
-BENCHMARK_CAPTURE(bm_render, power, nr::LightSelection::power)->Apply(counts);
+BENCHMARK_CAPTURE(bm_render, bvh, nr::LightSelection::bvh)->Apply(counts)->UseManualTime();
+BENCHMARK_CAPTURE(bm_render, tree, nr::LightSelection::tree)->Apply(counts)->UseManualTime();
+BENCHMARK_CAPTURE(bm_render, uniform, nr::LightSelection::uniform)->Apply(counts)->UseManualTime();
+BENCHMARK_CAPTURE(bm_render, power, nr::LightSelection::power)->Apply(counts)->UseManualTime();
 BENCHMARK_CAPTURE(bm_render, irradiance, nr::LightSelection::irradiance)
     ->Arg(10)
     ->Arg(100)
     ->Arg(1000)
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime();
 BENCHMARK(bm_load)->Apply(counts)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_build)->Apply(counts)->Unit(benchmark::kMillisecond);
 
