@@ -255,24 +255,38 @@ PixelClass Integrator::classify(V3 o, V3 d, Workspace& ws) const {
   Shading sh;
   if (!make_shading(h, d, &sh)) return PixelClass::shadow; // the black back of a surface
   if (!is_diffuse(*sh.bsdf)) return PixelClass::glossy;
-  // Light samples on a fixed 4x4 grid of each light: how many reach it unoccluded.
+  // Light samples on a fixed 4x4 grid of each light: how many reach it unoccluded. With a
+  // light tree, 64 lights and directions picked by its selection from a fixed 8x8 grid
+  // instead (every light would make the pass O(N) per pixel: hours at 10^4 lights).
   LightCache& c = ws.cache[1];
   c.reset();
   uint64_t* counts = c.configurations;
   c.configurations = nullptr; // the pass's set-ups are not the render's
   int tested = 0, visible = 0;
-  for (size_t i = 0; i < lights_.size(); ++i) {
-    const LightSetup& st = sampling_setup(c, i, sh.sp);
-    if (!st.usable) continue;
-    for (int k = 0; k < (lights_[i]->is_delta() ? 1 : 16); ++k) {
-      LightSample ls;
-      const Vec2<double> u{(k % 4 + 0.5) / 4, (k / 4 + 0.5) / 4};
-      if (!lights_[i]->sample(sh.sp, st, u, &ls)) continue;
-      if (is_black(bsdf_eval(*sh.bsdf, sh.wi_local, sh.frame.to_local(ls.w)))) continue;
-      ++tested;
-      const double tmax = std::isinf(ls.dist) ? std::numeric_limits<double>::infinity()
-                                              : shadow_tmax(ls.dist, sh.sp.o + ls.dist * ls.w);
-      visible += !occluded(s_, sh.sp.o, ls.w, tmax);
+  auto probe = [&](size_t i, const LightSetup& st, Vec2<double> u) {
+    LightSample ls;
+    if (!lights_[i]->sample(sh.sp, st, u, &ls)) return;
+    if (is_black(bsdf_eval(*sh.bsdf, sh.wi_local, sh.frame.to_local(ls.w)))) return;
+    ++tested;
+    const double tmax = std::isinf(ls.dist) ? std::numeric_limits<double>::infinity()
+                                            : shadow_tmax(ls.dist, sh.sp.o + ls.dist * ls.w);
+    visible += !occluded(s_, sh.sp.o, ls.w, tmax);
+  };
+  if (tree_) {
+    for (int k = 0; k < 64; ++k) {
+      Vec2<double> u{(k % 8 + 0.5) / 8, (k / 8 + 0.5) / 8};
+      size_t i;
+      double p;
+      if (!select(c, sh.sp, &u.x, &i, &p)) continue;
+      const LightSetup& st = sampling_setup(c, i, sh.sp);
+      if (st.usable) probe(i, st, u);
+    }
+  } else {
+    for (size_t i = 0; i < lights_.size(); ++i) {
+      const LightSetup& st = sampling_setup(c, i, sh.sp);
+      if (!st.usable) continue;
+      for (int k = 0; k < (lights_[i]->is_delta() ? 1 : 16); ++k)
+        probe(i, st, Vec2<double>{(k % 4 + 0.5) / 4, (k / 4 + 0.5) / 4});
     }
   }
   c.configurations = counts;

@@ -391,3 +391,33 @@ TEST(LightTree, TreeWastesFewerDescentsThanBvh) {
     EXPECT_EQ(useful_share[1][1], 1) << "scene " << scene;
   }
 }
+
+// The pixel-class pass with a light tree tests 64 lights and directions picked by the
+// tree, not 16 directions of every light (O(N) a pixel): the classes that do not depend on
+// the lights are the same as with `all`, and the diffuse ones mostly (an occluded light
+// that the tree seldom picks can go untested).
+TEST(LightTree, PixelClassesWithATree) {
+  const auto scene = nr::load_scene_string(scene_xml(mixed_lights(30, 8), "direct", 1, 32), "pc");
+  nr::RenderOptions o;
+  o.spp = 1, o.threads = 2, o.passes = true;
+  o.light_selection = nr::LightSelection::all;
+  const std::vector<nr::PixelClass> all = nr::render(*scene, o).pixel_class;
+  for (nr::LightSelection sel : {nr::LightSelection::bvh, nr::LightSelection::tree}) {
+    o.light_selection = sel;
+    const std::vector<nr::PixelClass> t = nr::render(*scene, o).pixel_class;
+    ASSERT_EQ(t.size(), all.size());
+    int lit = 0, same = 0;
+    for (size_t i = 0; i < t.size(); ++i) {
+      const bool by_lights = all[i] == nr::PixelClass::diffuse ||
+                             all[i] == nr::PixelClass::penumbra || all[i] == nr::PixelClass::shadow;
+      if (!by_lights) {
+        EXPECT_EQ(t[i], all[i]) << i;
+        continue;
+      }
+      ++lit, same += t[i] == all[i];
+    }
+    EXPECT_GT(lit, 300);
+    // measured: 606 of 626 (bvh), 591 of 626 (tree)
+    EXPECT_GE(same, 0.9 * lit) << nr::light_selection_name(sel);
+  }
+}
