@@ -11,6 +11,8 @@ struct Hit {
   V3 p; // hit point
   V3 n; // geometric normal (after flip_normals): the emitting / front side
   int prim = 0;
+  // shading normal: the vertex normals interpolated (after flip_normals), else n
+  V3 ns;
 };
 
 bool intersect(const Scene& s, const V3& o, const V3& d, Hit* hit);

@@ -62,8 +62,11 @@ bool parse_sampler(const std::string& s, SamplerKind* out) {
 }
 
 RenderResult render(const Scene& scene, const RenderOptions& opt) {
-  const int W = opt.width > 0 ? opt.width : scene.width;
-  const int H = opt.height > 0 ? opt.height : scene.height;
+  // The image is the film's crop window; a size on the command line replaces both (the
+  // film is then the image).
+  const bool crop = opt.width <= 0 && opt.height <= 0;
+  const int W = opt.width > 0 ? opt.width : scene.crop_width;
+  const int H = opt.height > 0 ? opt.height : scene.crop_height;
   const int spp = opt.spp > 0 ? opt.spp : scene.spp;
   const SamplerKind kind = opt.sampler.value_or(scene.sampler);
   const LightSelection selection = opt.light_selection ? *opt.light_selection
@@ -71,7 +74,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
                                        ? *scene.light_selection
                                        : default_light_selection(opt.light_sampling);
   const Integrator integ(scene, opt.light_sampling, selection, opt.passes);
-  const Camera cam(scene, W, H);
+  const Camera cam(scene, crop ? scene.width : W, crop ? scene.height : H, crop);
   const bool path = scene.integrator == "path";
   const uint64_t seed = mix64(opt.seed ^ mix64(scene.sampler_seed + 0x51ed2701ULL));
 
@@ -93,6 +96,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   ProgressBar progress("rendering", total_tiles, opt.progress); // draws only on a terminal
   const auto t0 = std::chrono::steady_clock::now();
 
+  const auto stopped = [&opt] { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); };
   auto body = [&](const tbb::blocked_range2d<int>& r) {
     Workspace ws = integ.make_workspace();
     for (LightCache& c : ws.cache)
@@ -105,22 +109,25 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
             Sampler smp(kind, uint32_t(spp), mix64(seed + 0x9E3779B97F4A7C15ULL * (pix + 1)));
             Rgb sum(0);
             for (int i = 0; i < spp; ++i) {
+              if ((i & 63) == 0 && stopped()) break;
               smp.start(uint32_t(i));
               const Vec2<double> u = smp.next2d();
               const Vec2<double> off =
                   opt.pixel_centers ? Vec2<double>{0, 0} : filter_offset(scene.filter, u);
-              const V3 d = cam.direction(x + 0.5 + off.x, y + 0.5 + off.y);
-              Rgb L =
-                  path ? integ.path(cam.origin, d, smp, ws) : integ.direct(cam.origin, d, smp, ws);
+              V3 o, d;
+              cam.ray(x + 0.5 + off.x, y + 0.5 + off.y, &o, &d);
+              Rgb L = path ? integ.path(o, d, smp, ws) : integ.direct(o, d, smp, ws);
               if (!finite(L)) L = Rgb(0);
               sum += L;
             }
             sum = sum / double(spp);
             float* px = &res.image.rgb[3 * pix];
             px[0] = float(sum.x), px[1] = float(sum.y), px[2] = float(sum.z);
-            if (opt.passes)
-              res.pixel_class[pix] =
-                  integ.classify(cam.origin, cam.direction(x + 0.5, y + 0.5), ws);
+            if (opt.passes) {
+              V3 o, d;
+              cam.ray(x + 0.5, y + 0.5, &o, &d);
+              res.pixel_class[pix] = integ.classify(o, d, ws);
+            }
           }
         progress.advance(1);
       }
@@ -136,6 +143,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   arena.execute(
       [&] { tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), body); });
   progress.finish();
+  if (stopped()) throw RenderStopped("render stopped");
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.samples = uint64_t(W) * uint64_t(H) * uint64_t(spp);
   return res;

@@ -3,9 +3,11 @@ if(NOT TARGET nusselt_render)
   return()
 endif()
 
-add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp)
+find_package(ZLIB REQUIRED) # the serialized-mesh tests write their files
+add_executable(nusselt_render_tests test_render.cpp test_parser.cpp test_bsdf.cpp
+  test_spectra_sensors.cpp test_meshes.cpp)
 target_link_libraries(nusselt_render_tests PRIVATE nusselt_render nusselt::core nusselt::common
-  GTest::gtest_main nusselt_warnings)
+  ZLIB::ZLIB GTest::gtest_main nusselt_warnings)
 target_compile_definitions(nusselt_render_tests PRIVATE
   NUSSELT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   NUSSELT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -52,6 +54,11 @@ if(TARGET nusselt)
   # a published Mitsuba scene with <path> and <include>, unchanged
   render_cli_test(published_include 0 "samples/s" render ${_data}/veach/veach_mis_direct.xml
     -o ${_out}/veach.png --spp 1 --width 96 --height 64)
+  # Mitsuba 3 features as published scenes use them (moment, spectra, PLY, shapegroup, crop)
+  render_cli_test(mitsuba_features 0 "moment" render ${_data}/mitsuba_features.xml
+    -o ${_out}/features.png)
+  render_cli_test(truncated_ply 2 "truncated_ply\\.xml:5: PLY file '.*truncated\\.ply': truncated data"
+    render ${_data}/truncated_ply.xml -o ${_out}/keep.exr)
   render_cli_test(undeclared_define 2 "path_box\\.xml: -D nope=1: the scene has no parameter 'nope'"
     render ${_data}/path_box.xml -D nope=1 -o ${_out}/keep.exr)
   # checked before rendering: nothing is written
