@@ -68,7 +68,7 @@ LightBounds bounds_union(const LightBounds& a, const LightBounds& b) {
   u.phi = a.phi + b.phi;
   u.emission = a.emission + b.emission;
   u.radiance = std::max(a.radiance, b.radiance);
-  u.radiance_cap = std::max(a.radiance_cap, b.radiance_cap);
+  u.radiance_sum = a.radiance_sum + b.radiance_sum;
   return u;
 }
 
@@ -103,7 +103,9 @@ double pbrt_importance(const LightNode& b, V3 p, V3 n) {
 // directions have cos(n, w) <= cos_max = sin(min(pi/2, beta + alpha)) (0: wholly below), and
 // F(cap) <= min(pi, solid angle x cos_max). Each light's weight is at most
 // emission min(1, 2 cos_max) / d_min^2 (light.h): the sum over the node is the sum of the
-// emissions over that. Lights seen through one another give at most max(radiance) F(cap).
+// emissions over that, and each area light's weight at most pi mean(Le). Lights seen
+// through one another give at most max(radiance) F(cap): `seen`, a bound of each light's
+// weight, not of their sum.
 NodeBounds node_bounds(const LightNode& b, V3 o, V3 n) {
   const V3 lo = lo_of(b), hi = hi_of(b), c = 0.5 * (lo + hi);
   // the box wholly below the tangent plane: so is every light
@@ -127,21 +129,21 @@ NodeBounds node_bounds(const LightNode& b, V3 o, V3 n) {
     dm2 += e * e;
   }
   // A point light's weight has no bound as o nears it. With o in the box of a node holding
-  // point lights (radiance_cap inf), the lights are taken to be at least half the bounding
+  // point lights (radiance_sum inf), the lights are taken to be at least half the bounding
   // sphere's radius away: no longer a bound there, but finite, so that the node does not
   // take every descent.
-  if (!(dm2 > 0) && std::isinf(b.radiance_cap)) dm2 = 0.25 * r2;
+  if (!(dm2 > 0) && std::isinf(b.radiance_sum)) dm2 = 0.25 * r2;
   NodeBounds r;
-  r.sum = dm2 > 0 ? double(b.emission) * std::min(1.0, 2 * cos_max) / dm2 : kInf;
-  const double by_radiance = std::isinf(b.radiance) ? kInf : double(b.radiance) * F;
-  const double by_cap = std::isinf(b.radiance_cap) ? kInf : double(b.radiance_cap) * kPi;
+  const double by_distance = dm2 > 0 ? double(b.emission) * std::min(1.0, 2 * cos_max) / dm2 : kInf;
+  const double by_count = double(b.radiance_sum) * kPi; // each area light: F <= pi
   // coincident point lights with o among them: a large weight (the descent needs finite ones)
-  r.seen = std::min({r.sum, by_radiance, by_cap, 1e30});
+  r.sum = std::min({by_distance, by_count, 1e30});
+  r.seen = std::isinf(b.radiance) ? r.sum : std::min(r.sum, double(b.radiance) * F);
   return r;
 }
 
 double weight_bound(const LightNode& b, V3 o, V3 n) {
-  return node_bounds(b, o, n).seen;
+  return node_bounds(b, o, n).sum;
 }
 
 } // namespace nusselt::render

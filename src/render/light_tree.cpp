@@ -36,7 +36,7 @@ void grow(LightBounds& into, const LightBounds& b) {
   into.two_sided = into.two_sided || b.two_sided;
   into.phi += b.phi, into.emission += b.emission;
   into.radiance = std::max(into.radiance, b.radiance);
-  into.radiance_cap = std::max(into.radiance_cap, b.radiance_cap);
+  into.radiance_sum += b.radiance_sum;
 }
 
 // pbrt-v4's M_omega: 4 pi for a cone of normals in every direction (theta_o = pi).
@@ -75,7 +75,7 @@ LightNode make_node(const LightBounds& b, uint32_t first, uint32_t count) {
     n.lo[k] = down(b.lo[k]), n.hi[k] = up(b.hi[k]), n.w[k] = float(b.w[k]);
   n.phi = float(b.phi);
   n.cos_o = down(b.cos_o), n.cos_e = down(b.cos_e); // wider cones
-  n.emission = up(b.emission), n.radiance = up(b.radiance), n.radiance_cap = up(b.radiance_cap);
+  n.emission = up(b.emission), n.radiance = up(b.radiance), n.radiance_sum = up(b.radiance_sum);
   n.first = first, n.count = count, n.two_sided = b.two_sided;
   return n;
 }

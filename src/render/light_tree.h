@@ -2,7 +2,7 @@
 // pbrt-v4's split cost, walked two ways (docs/renderer.md, Many lights):
 //   bvh   pbrt-v4's BVHLightSampler: a child is chosen by LightBounds::Importance, the
 //         infinite lights apart with probability 1 / (infinite lights + 1) each;
-//   tree  ours: a node is weighed by a bound of the irradiance weights of its lights
+//   tree  ours: a node is weighed by a bound of the sum of its lights' irradiance weights
 //         (weight_bound), a cluster of up to kCluster lights by their exact weights (the
 //         projected set-ups, as irradiance selection), the infinite lights by their exact
 //         weights against the root's.
@@ -23,7 +23,7 @@ struct LightNode {
   float lo[3], hi[3];
   float w[3];
   float phi, cos_o, cos_e;
-  float emission, radiance, radiance_cap;
+  float emission, radiance, radiance_sum;
   uint32_t first = 0, count = 0; // LightTree::order()[first, first + count)
   uint32_t second = 0;           // the second child (the first is the next node); 0: a leaf
   bool two_sided = false;
@@ -32,19 +32,18 @@ struct LightNode {
 // pbrt-v4's LightBounds::Importance at o with normal n (its cosine bounds, the distance
 // clamped to half the box's diagonal).
 double pbrt_importance(const LightNode& node, V3 o, V3 n);
-// Ours, two bounds at o with normal n: `sum` of the irradiance weights of the node's lights
-// (inf where o is in the box), `seen` of each light's and of what they give together seen
-// through one another (min of `sum`, max mean(Le) F of the bounding sphere, pi max mean(Le);
-// at most 1e30). Not bounds for a node holding point lights with o in its box (there the
-// lights are taken to be half its radius away: light_bounds.cpp).
+// Ours, two bounds at o with normal n: `sum`, of the sum of the irradiance weights of the
+// node's lights (the least of sum(emission) min(1, 2 cos_max) / d_min^2 and
+// pi sum(mean(Le)); at most 1e30), the node's weight in `tree`; and `seen`, of each light's
+// weight and of what they give together seen through one another (also max mean(Le) F of
+// the bounding sphere). 0 only where the node's box lies wholly below the horizon. Not
+// bounds for a node holding point lights with o in its box (there the lights are taken to
+// be half its radius away: light_bounds.cpp).
 struct NodeBounds {
   double sum = 0, seen = 0;
 };
 NodeBounds node_bounds(const LightNode& node, V3 o, V3 n);
-// `seen`, the node's weight in `tree`: a bound of the irradiance weight (mean(Le) F) of every light
-// of the node at o with normal n, also of what they give together seen through one another; never
-// above pi max mean(Le) for area lights; 0 only where the node's bounding sphere lies wholly below
-// the horizon (light.h, LightBounds; docs/renderer.md).
+// `sum`.
 double weight_bound(const LightNode& node, V3 o, V3 n);
 
 class LightTree {

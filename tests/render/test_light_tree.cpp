@@ -213,7 +213,7 @@ TEST(LightTree, NodeBoundsBound) {
         for (uint32_t j = node.first; j < node.first + node.count; ++j)
           sum += w[t.order()[j]], most = std::max(most, w[t.order()[j]]);
         const nr::NodeBounds b = nr::node_bounds(node, sp.o, sp.n);
-        const bool point_inside = std::isinf(node.radiance_cap) && in_box(node, sp.o);
+        const bool point_inside = std::isinf(node.radiance_sum) && in_box(node, sp.o);
         if (!point_inside) { // else no bound (light_tree.h)
           EXPECT_GE(b.sum, sum * (1 - 1e-9)) << "node of " << node.count;
           EXPECT_GE(b.seen, most * (1 - 1e-9)) << "node of " << node.count;

@@ -89,7 +89,7 @@ struct LightSetup {
 //   weight <= emission * min(1, 2 cos_max) / d_min^2, with d_min the distance from x to the
 //   box and cos_max the largest cos(n, w) over any sphere holding the box (docs/renderer.md);
 //   weight <= radiance * F(S) for any sphere S holding the box (inf where this does not hold);
-//   weight <= radiance_cap * pi (inf for point lights).
+//   weight <= radiance_sum * pi (inf for point lights; a node's is the sum of its lights').
 struct LightBounds {
   V3 lo, hi;
   V3 w{0, 0, 1};
@@ -98,7 +98,7 @@ struct LightBounds {
   bool two_sided = false;
   double emission = 0;
   double radiance = std::numeric_limits<double>::infinity();
-  double radiance_cap = std::numeric_limits<double>::infinity();
+  double radiance_sum = std::numeric_limits<double>::infinity();
 };
 
 // A cone of directions (pbrt-v4's DirectionCone): unit axis w, cos of its half-angle;

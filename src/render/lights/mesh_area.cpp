@@ -103,7 +103,7 @@ public:
     b->cos_e = 0, b->two_sided = false;
     b->phi = max_comp(Le_) * kPi * shape_.area;
     b->emission = mean(Le_) * 1.05 * shape_.area;
-    b->radiance_cap = mean(Le_); // its weight is an estimate of F, not F: no radiance bound
+    b->radiance_sum = mean(Le_); // its weight is an estimate of F, not F: no radiance bound
     return true;
   }
 

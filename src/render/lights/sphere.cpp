@@ -75,7 +75,7 @@ public:
     b->w = V3(0, 0, 1), b->cos_o = -1, b->cos_e = 0, b->two_sided = false;
     b->phi = max_comp(Le_) * kPi * 4 * kPi * r * r;
     b->emission = mean(Le_) * kPi * r * r;
-    b->radiance = b->radiance_cap = mean(Le_);
+    b->radiance = b->radiance_sum = mean(Le_);
     return true;
   }
 
