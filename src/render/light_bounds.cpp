@@ -143,7 +143,7 @@ NodeBounds node_bounds(const LightNode& b, V3 o, V3 n) {
 }
 
 double weight_bound(const LightNode& b, V3 o, V3 n) {
-  return node_bounds(b, o, n).sum;
+  return node_bounds(b, o, n).seen;
 }
 
 } // namespace nusselt::render

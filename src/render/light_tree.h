@@ -2,7 +2,7 @@
 // pbrt-v4's split cost, walked two ways (docs/renderer.md, Many lights):
 //   bvh   pbrt-v4's BVHLightSampler: a child is chosen by LightBounds::Importance, the
 //         infinite lights apart with probability 1 / (infinite lights + 1) each;
-//   tree  ours: a node is weighed by a bound of the sum of its lights' irradiance weights
+//   tree  ours: a node is weighed by a bound of its lights' irradiance weights
 //         (weight_bound), a cluster of up to kCluster lights by their exact weights (the
 //         projected set-ups, as irradiance selection), the infinite lights by their exact
 //         weights against the root's.
@@ -34,16 +34,17 @@ struct LightNode {
 double pbrt_importance(const LightNode& node, V3 o, V3 n);
 // Ours, two bounds at o with normal n: `sum`, of the sum of the irradiance weights of the
 // node's lights (the least of sum(emission) min(1, 2 cos_max) / d_min^2 and
-// pi sum(mean(Le)); at most 1e30), the node's weight in `tree`; and `seen`, of each light's
+// pi sum(mean(Le)); at most 1e30); and `seen`, the node's weight in `tree`, of each light's
 // weight and of what they give together seen through one another (also max mean(Le) F of
-// the bounding sphere). 0 only where the node's box lies wholly below the horizon. Not
+// the bounding sphere, so never above pi max mean(Le) for area lights; `sum` as the weight
+// measured worse: docs/renderer.md). 0 only where the node's box lies wholly below the horizon. Not
 // bounds for a node holding point lights with o in its box (there the lights are taken to
 // be half its radius away: light_bounds.cpp).
 struct NodeBounds {
   double sum = 0, seen = 0;
 };
 NodeBounds node_bounds(const LightNode& node, V3 o, V3 n);
-// `sum`.
+// `seen`.
 double weight_bound(const LightNode& node, V3 o, V3 n);
 
 class LightTree {
