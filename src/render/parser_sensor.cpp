@@ -174,7 +174,7 @@ void parse_integrator(xml::Ctx& ctx, pugi::xml_node n) {
     LightSelection l;
     if (!parse_light_selection(ctx.attr(lsel, "value"), &l))
       ctx.fail(lsel, "unknown light_selection '" + ctx.attr(lsel, "value") +
-                         "' (all, uniform, power or irradiance)");
+                         "' (all, uniform, power, irradiance, bvh or tree)");
     sc.light_selection = l;
   }
   p.finish();
