@@ -275,7 +275,8 @@ TEST(Parser, LightSelection) {
   EXPECT_FALSE(load("<integrator type=\"direct\"/>")->light_selection.has_value());
   expect_error("<integrator type=\"direct\">\n<string name=\"light_selection\" "
                "value=\"random\"/></integrator>",
-               3, "unknown light_selection 'random' (all, uniform, power, irradiance, bvh or tree)");
+               3,
+               "unknown light_selection 'random' (all, uniform, power, irradiance, bvh or tree)");
 }
 
 TEST(ParserErrors, EachCaseNamesFileAndLine) {
