@@ -3,6 +3,7 @@
 // shapes/, the sensor and the integrator parser_sensor.*.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -68,6 +69,9 @@ Emitter parse_emitter(xml::Ctx& ctx, pugi::xml_node n, int shape) {
   check_texture_params(ctx, n, emitter_texture_params(type));
   p.finish();
   if (!finite(e.radiance)) ctx.fail(n, "emitter radiance is not finite");
+  if (std::min({e.radiance.x, e.radiance.y, e.radiance.z, e.intensity.x, e.intensity.y,
+                e.intensity.z, e.irradiance.x, e.irradiance.y, e.irradiance.z}) < 0)
+    ctx.fail(n, "emitter radiance, intensity or irradiance is negative");
   return e;
 }
 

@@ -57,6 +57,16 @@ public:
     return mean(I_) * beam_solid_angle_ * (texture_ ? mean(texture_->mean()) : 1);
   }
   bool is_delta() const override { return true; }
+  // As pbrt-v4's spot: emission about the axis within the beam (theta_o) plus the falloff
+  // (theta_e); the weight (prepare) is at most mean(I) cos / d^2, as a point light's.
+  bool bounds(LightBounds* b) const override {
+    b->lo = b->hi = position_;
+    b->w = frame_.to_world(V3(0, 0, 1));
+    b->cos_o = cos_beam_, b->cos_e = std::cos(cutoff_ - beam_), b->two_sided = false;
+    b->phi = 4 * kPi * max_comp(I_) * (texture_ ? max_comp(vmax(texture_->mean(), Rgb(1))) : 1);
+    b->emission = mean(I_);
+    return true;
+  }
 
 private:
   // Mitsuba's profile at cos(theta) from the axis
