@@ -8,6 +8,7 @@ and can be run by hand on the data files a report leaves in its data/ folder:
   /usr/bin/python3 tools/nusselt_plots.py map        report/data/map_ellipse.json out.svg
   /usr/bin/python3 tools/nusselt_plots.py convergence report/data/convergence.json report/
   /usr/bin/python3 tools/nusselt_plots.py errormaps  report/data/errormaps.json report/
+  /usr/bin/python3 tools/nusselt_plots.py variance   report/data/cone_variance.json out.png
   /usr/bin/python3 tools/nusselt_plots.py batch      report/data/plot_jobs.json  (in report/)
 
 Exit status: 0 ok, 2 bad arguments or input, 3 matplotlib / numpy missing.
@@ -231,6 +232,64 @@ def cmd_errormaps(args):
     save(fig, os.path.join(base, leg["file"]), dpi=120)
 
 
+# ---------------------------------------------------------------------------------------
+# where the method pays: the cone's relative variance over (alpha, beta) and set-ups
+
+
+def mass_levels(f, masses=(0.9, 0.5)):
+    """Fraction levels whose upper sets hold the given shares of the set-ups."""
+    v = np.sort(np.asarray(f, float).ravel())[::-1]
+    c = np.cumsum(v)
+    levels = []
+    for m in masses:
+        k = min(int(np.searchsorted(c, m * c[-1])), len(v) - 1)
+        levels.append(v[k])
+    return sorted(set(x for x in levels if x > 0))
+
+
+def cmd_variance(args):
+    """DATA.json: {"title", "alpha": [na], "beta": [nb], "cone_relative_variance": [na*nb]
+    (alpha major; < 0: no irradiance), "alpha_edges", "beta_edges", "overlays": [{"label",
+    "fraction": [bins, alpha major]}]}; writes OUT (.png/.svg/.pdf)."""
+    if len(args) != 2:
+        fail("usage: variance DATA.json OUT")
+    d, out = load(args[0]), args[1]
+    a, b = np.asarray(d["alpha"], float), np.asarray(d["beta"], float)
+    v = np.asarray(d["cone_relative_variance"], float).reshape(len(a), len(b))
+    v = np.where(v > 0, v, np.nan)
+    fig, ax = plt.subplots(figsize=(6.8, 4.6))
+    m = ax.pcolormesh(a, np.degrees(b), np.log10(v).T, shading="auto", cmap="viridis",
+                      vmin=-6, vmax=1)
+    cb = fig.colorbar(m, ax=ax)
+    cb.set_label("log10 relative variance of one cone sample (projected: 0)")
+    ax.plot(a, np.degrees(a), color="w", lw=0.8, ls="--")
+    ax.plot(a, -np.degrees(a), color="w", lw=0.8, ls="--")
+    ax.annotate("cap crosses the horizon between the dashed lines", (a[2], 3), color="w",
+                fontsize=7)
+    ae, be = np.asarray(d["alpha_edges"], float), np.asarray(d["beta_edges"], float)
+    ac, bc = np.sqrt(ae[:-1] * ae[1:]), np.degrees(0.5 * (be[:-1] + be[1:]))
+    colours = ["tab:red", "tab:orange", "white", "tab:pink", "tab:cyan", "yellow"]
+    handles = []
+    for k, o in enumerate(d.get("overlays", [])):
+        f = np.asarray(o["fraction"], float).reshape(len(ac), len(bc))
+        col = colours[k % len(colours)]
+        levels = mass_levels(f)
+        if len(levels) >= 1 and f.max() > 0:
+            ax.contour(ac, bc, f.T, levels=levels, colors=[col], linewidths=[1.0, 1.8][:len(levels)])
+        handles.append(matplotlib.lines.Line2D([], [], color=col, label=o["label"]))
+    ax.set_xscale("log")
+    ax.set_xlim(a[0], a[-1])
+    ax.set_ylim(-90, 90)
+    ax.set_xlabel("cap angular radius alpha (rad)")
+    ax.set_ylabel("cap centre elevation beta (degrees)")
+    ax.set_title(d.get("title", ""), fontsize=8)
+    if handles:
+        ax.legend(handles=handles, fontsize=6.5, loc="lower right", framealpha=0.85,
+                  title="set-ups: contours hold 50% (thick) / 90%", title_fontsize=6.5)
+    fig.tight_layout()
+    save(fig, out)
+
+
 def cmd_batch(args):
     """JOBS.json: a list of argument lists, each run as one command (one Python start-up
     for the whole report)."""
@@ -243,7 +302,7 @@ def cmd_batch(args):
 
 
 COMMANDS = {"map": cmd_map, "convergence": cmd_convergence, "errormaps": cmd_errormaps,
-            "batch": cmd_batch}
+            "variance": cmd_variance, "batch": cmd_batch}
 
 
 def main(argv):

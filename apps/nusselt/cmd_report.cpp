@@ -1,10 +1,11 @@
-// nusselt report: the comparison a user opens in a browser. Renders the scene with cone
-// (power light selection), parallel and radial (irradiance selection and every light)
-// sampling x independent, stratified and Sobol samplers, at equal sample count and at
-// equal time, through the pixel centres, against a high-sample reference, and writes a
-// self-contained folder (index.html, results.json, images, error maps, crops, plots).
+// nusselt report: the comparison a user opens in a browser. Renders a scene (or several:
+// a suite) with every entry (map, light selection) x independent, stratified and Sobol
+// samplers, at equal sample count and at equal time, through the pixel centres, against a
+// high-sample reference, and writes a self-contained folder (index.html, results.json,
+// images, error maps, crops, plots).
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #ifdef NUSSELT_HAVE_RENDER
 #include "render/render.h"
 #include "report/report.h"
+#include "report/report_data.h"
 #endif
 
 namespace {
@@ -41,26 +43,53 @@ std::vector<int> parse_spp_list(const std::string& text) {
   return out;
 }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
 } // namespace
 
 int cmd_report(int argc, char** argv) {
-  CLI::App app("Render the comparison report: cone sampling with power light selection vs the "
-               "parallel and radial maps with irradiance selection and with every light, each "
+  CLI::App app("Render the comparison report: cone sampling with every light selection vs the "
+               "parallel, radial and hybrid maps (entries map:selection, see --entries), each "
                "with independent, stratified and Sobol samplers, at equal sample count and at "
                "equal time, against a high-sample reference, every camera ray through its pixel "
                "centre (light transport only; an anti-aliased comparison is the secondary "
-               "table). Writes OUT/index.html (opens offline), results.json, EXR/PNG images, "
-               "error maps, crops, per-region errors, convergence plots and map figures. Plots "
-               "need /usr/bin/python3 with matplotlib.",
+               "table). The verdicts: per sampler, the best projected entry against the best "
+               "cone entry, and each projected entry against cone with the same selection. "
+               "Several scenes (or --suite): a report per scene and a summary page. Writes "
+               "OUT/index.html (opens offline), results.json, EXR/PNG images, error maps, "
+               "crops, per-region errors, convergence plots and figures. Plots need "
+               "/usr/bin/python3 with matplotlib.",
                "report");
-  std::string scene, output = "report", spp_list = "1,4,16,64", timing = "cpu";
+  std::vector<std::string> scenes;
+  std::string output = "report", spp_list = "1,4,16,64", timing = "cpu", entries;
+  std::string aa_samplers = "sobol";
+  bool suite = false;
   std::vector<std::string> defines, crops;
   double time_budget = 0;
   double error_clamp = 1.0;
   int ref_spp = 0, aa_ref_spp = 0, width = 0, height = 0, threads = 0, crop_count = 4;
   uint64_t seed = 1;
   bool no_plots = false, keep_data = false, quiet = false, no_aa = false;
-  app.add_option("scene", scene, "scene file (Mitsuba 3 XML subset); default: the built-in scene");
+  app.add_option("scenes", scenes,
+                 "scene files (Mitsuba 3 XML subset); default: the built-in scene. Several: a "
+                 "report per scene in OUT/<name>/ and the summary in OUT/index.html");
+  app.add_flag("--suite", suite,
+               "the built-in suite of scenes (scenes/suite; docs/report.md), each with its own "
+               "size and spp list");
+  app.add_option("--entries", entries,
+                 "comma-separated MAP:SELECTION entries, e.g. cone:all,radial:irradiance (maps "
+                 "cone|parallel|radial|hybrid; selections as `nusselt render "
+                 "--light-selection`); at least one cone entry. Default: cone with "
+                 "all/uniform/power, parallel/radial/hybrid with all/irradiance");
+  app.add_option("--aa-samplers", aa_samplers,
+                 "samplers whose entries the anti-aliased (secondary) table renders, comma-"
+                 "separated (default sobol)");
   app.add_option("-o,--output", output, "output folder (created; files in it are replaced)");
   app.add_option("--spp-list", spp_list,
                  "comma-separated sample counts for the convergence study; the largest is the "
@@ -102,8 +131,19 @@ int cmd_report(int argc, char** argv) {
 #else
     using namespace nusselt;
     report::ReportOptions o;
-    o.scene_path = scene;
+    if (suite && !scenes.empty())
+      throw cli::UsageError("give scene files or --suite, not both");
     o.output_dir = output;
+    o.entries = entries;
+    if (!entries.empty()) (void)report::parse_entries(entries); // exit 2 before rendering
+    o.aa_samplers.clear();
+    for (const std::string& name : split_list(aa_samplers)) {
+      render::SamplerKind k;
+      if (!render::parse_sampler(name, &k))
+        throw cli::UsageError("--aa-samplers: '" + name +
+                              "' is not a sampler (independent|stratified|sobol)");
+      o.aa_samplers.push_back(name);
+    }
     o.spp_list = parse_spp_list(spp_list);
     if (tb->count()) {
       if (!(time_budget > 0)) throw cli::UsageError("--time-budget must be positive");
@@ -153,7 +193,23 @@ int cmd_report(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) cmd += std::string(" ") + argv[i];
     o.command_line = cmd;
     try {
-      const std::string index = report::run_report(o);
+      std::string index;
+      if (suite || scenes.size() > 1) {
+        std::vector<report::SuiteScene> list;
+        if (suite) list = report::builtin_suite();
+        for (const std::string& path : scenes) {
+          report::SuiteScene sc;
+          sc.name = std::filesystem::path(path).stem().string();
+          sc.path = path;
+          list.push_back(sc);
+        }
+        const bool explicit_sizes = !suite || app.count("--width") || app.count("--height") ||
+                                    app.count("--spp-list") || app.count("--ref-spp");
+        index = report::run_suite(o, list, explicit_sizes);
+      } else {
+        o.scene_path = scenes.empty() ? std::string() : scenes.front();
+        index = report::run_report(o);
+      }
       std::printf("wrote %s\n", index.c_str());
     } catch (const render::SceneError& e) {
       throw cli::UsageError(e.what());

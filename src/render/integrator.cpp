@@ -29,6 +29,20 @@ double primitive_scale(const Scene& s, const Hit& h) {
 
 constexpr double kOffset = 1e-6; // ray origin offset, relative (about 8 float ulps)
 
+// The pass's (alpha, beta) histogram: set-ups whose projected cap is built (not cone set-ups
+// nor deferred ones), of a cap seen from outside the light.
+[[gnu::noinline]] void count_alpha_beta(const LightSetup& s, uint64_t* bins) {
+  const int conf = s.configuration;
+  if (s.cone || s.deferred || s.inside ||
+      !(conf == int(Configuration::ellipse) || conf == int(Configuration::ellipse_lune) ||
+        conf == int(Configuration::lune)))
+    return;
+  const CapGeometry& g = s.cap.geometry();
+  const int bin =
+      alpha_beta_bin(std::atan2(g.sin_alpha, g.cos_alpha), std::atan2(g.sin_beta, g.cos_beta));
+  if (bin >= 0) ++bins[bin];
+}
+
 } // namespace
 
 double power_heuristic(double na, double pa, double nb, double pb) {
@@ -51,6 +65,7 @@ Integrator::Integrator(const Scene& s, Map map, LightSelection selection, bool c
 Workspace Integrator::make_workspace() const {
   Workspace ws;
   ws.configurations.assign(6, 0);
+  ws.alpha_beta.assign(size_t(kAlphaBins) * kBetaBins, 0);
   for (LightCache& c : ws.cache) {
     c.setups.resize(lights_.size());
     c.cdf.resize(lights_.size());
@@ -93,6 +108,7 @@ bool Integrator::make_shading(const Hit& h, V3 d, Shading* out) const {
       s.ready = true, s.built = true, s.built_for = n;
     }
     if (c.configurations && s.configuration >= 0) ++c.configurations[s.configuration];
+    if (c.configurations && c.alpha_beta) count_alpha_beta(s, c.alpha_beta);
   }
   return s;
 }

@@ -25,6 +25,7 @@ struct LightCache {
   std::vector<double> cdf; // irradiance selection: cumulative weights
   bool weights_ready = false;
   uint64_t* configurations = nullptr; // counts per nusselt::Configuration, or null
+  uint64_t* alpha_beta = nullptr;     // with configurations: RenderResult::alpha_beta's bins
   void reset() {
     for (LightSetup& s : setups) s.ready = false;
     weights_ready = false;
@@ -35,6 +36,7 @@ struct LightCache {
 struct Workspace {
   LightCache cache[2];
   std::vector<uint64_t> configurations; // per nusselt::Configuration value
+  std::vector<uint64_t> alpha_beta;     // RenderResult::alpha_beta's bins
 };
 
 class Integrator {

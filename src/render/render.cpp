@@ -1,4 +1,5 @@
 // The tiled render loop, and the names of the render options.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,6 +81,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   if (opt.passes) {
     res.pixel_class.assign(size_t(W) * size_t(H), PixelClass::background);
     res.configurations.assign(6, 0);
+    res.alpha_beta.assign(size_t(kAlphaBins) * kBetaBins, 0);
   }
   std::mutex counts_mutex; // integer counts: their sum does not depend on the order
 
@@ -91,8 +93,10 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
 
   auto body = [&](const tbb::blocked_range2d<int>& r) {
     Workspace ws = integ.make_workspace();
-    for (LightCache& c : ws.cache)
+    for (LightCache& c : ws.cache) {
       c.configurations = opt.passes ? ws.configurations.data() : nullptr;
+      c.alpha_beta = opt.passes ? ws.alpha_beta.data() : nullptr;
+    }
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
         for (int y = ty * tile; y < std::min(H, (ty + 1) * tile); ++y)
@@ -124,6 +128,7 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
       const std::lock_guard<std::mutex> lock(counts_mutex);
       for (size_t i = 0; i < res.configurations.size(); ++i)
         res.configurations[i] += ws.configurations[i];
+      for (size_t i = 0; i < res.alpha_beta.size(); ++i) res.alpha_beta[i] += ws.alpha_beta[i];
     }
   };
   const int threads =
@@ -135,6 +140,22 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.samples = uint64_t(W) * uint64_t(H) * uint64_t(spp);
   return res;
+}
+
+int alpha_beta_bin(double alpha, double beta) {
+  if (!(alpha > 0 && alpha <= kPi / 2 + 1e-12 && std::fabs(beta) <= kPi / 2 + 1e-12)) return -1;
+  const double fa = std::log(std::max(alpha, kAlphaMin) / kAlphaMin) / std::log(kPi / 2 / kAlphaMin);
+  const int i = std::min(kAlphaBins - 1, int(fa * kAlphaBins));
+  const int j = std::clamp(int((beta / kPi + 0.5) * kBetaBins), 0, kBetaBins - 1);
+  return i * kBetaBins + j;
+}
+
+double alpha_bin_edge(int i) {
+  return kAlphaMin * std::pow(kPi / 2 / kAlphaMin, double(i) / kAlphaBins);
+}
+
+double beta_bin_edge(int j) {
+  return (double(j) / kBetaBins - 0.5) * kPi;
 }
 
 } // namespace nusselt::render

@@ -42,8 +42,20 @@ struct RenderOptions {
   bool progress = false;      // progress bar with ETA on stderr (only if it is a TTY)
   bool pixel_centers = false; // one ray through each pixel centre (no filter jitter): two
                               // renders then differ only by light transport
-  bool passes = false;        // also fill RenderResult::pixel_class and ::configurations
+  bool passes = false;        // also fill RenderResult::pixel_class, ::configurations and
+                              // ::alpha_beta
 };
+
+// RenderResult::alpha_beta's bins: the cap's angular radius alpha log-spaced over
+// [kAlphaMin, pi/2] (smaller alphas in the first bin), its centre's elevation beta over the
+// shading point's tangent plane evenly over [-pi/2, pi/2].
+constexpr int kAlphaBins = 24, kBetaBins = 36;
+constexpr double kAlphaMin = 1e-3;
+// The bin (alpha major: alpha_bin * kBetaBins + beta_bin) of a set-up; -1 outside.
+int alpha_beta_bin(double alpha, double beta);
+// The lower edge of alpha bin i (i = kAlphaBins: pi/2) and of beta bin j.
+double alpha_bin_edge(int i);
+double beta_bin_edge(int j);
 
 // What the camera ray of a pixel centre sees (RenderOptions::passes), for per-region errors
 // and masks. Decided from the pixel centre's ray and the shading point's lights.
@@ -86,6 +98,10 @@ struct RenderResult {
   // (indexed by its value) over the whole render.
   std::vector<PixelClass> pixel_class;
   std::vector<uint64_t> configurations;
+  // With passes: the same set-ups' (alpha, beta) where the light built its projected cap
+  // (sphere and sun lights outside the light, with a projected map; not cone set-ups, nor
+  // those left deferred by irradiance selection), kAlphaBins x kBetaBins (alpha_beta_bin).
+  std::vector<uint64_t> alpha_beta;
 };
 
 RenderResult render(const Scene& scene, const RenderOptions& options);

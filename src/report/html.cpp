@@ -161,6 +161,17 @@ const char* kViewerScript = R"JS(
 })();
 )JS";
 
+} // namespace
+
+std::string page_style() {
+  return kStyle;
+}
+std::string page_check_script() {
+  return kCheckScript;
+}
+
+namespace {
+
 std::string reference_text(const ReportResult& res, const Reference& ref, const std::string& exr) {
   return std::string(map_name(ref.strategy.map)) + " / " +
          rd::light_selection_name(ref.strategy.selection) + " / " + rd::sampler_name(ref.sampler) +
@@ -179,7 +190,7 @@ std::string viewer(const ReportResult& res) {
   const int W = res.width, max_spp = res.max_spp;
   std::string h = "<h2>Compare with the reference</h2>\n<div class=\"controls\"><select "
                   "id=\"v-strategy\">";
-  for (const Strategy& s : kStrategies) {
+  for (const Strategy& s : res.strategies()) {
     const std::string k = strategy_key(s);
     h +=
         "<option value=\"" + k + "\"" +
@@ -230,11 +241,11 @@ std::string build_html(const ReportResult& res, const nlohmann::ordered_json& js
        std::string(kStyle) + "</style>\n<script>" + kCheckScript + "</script>\n</head><body>\n";
   h += "<div id=\"nusselt-check\" hidden data-status=\"pending\"></div>\n";
   h += "<h1>Sampling spherical lights by projected solid angle</h1>\n"
-       "<p>Cone sampling (uniform in solid angle) with lights chosen by power &mdash; what a "
-       "renderer does today &mdash; against the parallel and radial maps of Ure&ntilde;a &amp; "
-       "Georgiev (EGSR 2018), which sample the light's projected solid angle, with lights chosen "
-       "by their unoccluded irradiance at the shading point and with every light sampled; each "
-       "with independent, stratified and Sobol&ndash;Owen samples.</p>\n"
+       "<p>Cone sampling (uniform in solid angle) with every light selection a renderer would "
+       "use against the parallel, radial and hybrid maps of Ure&ntilde;a &amp; Georgiev (EGSR "
+       "2018), which sample the light's projected solid angle; each entry is (map, light "
+       "selection, sampler), with independent, stratified and Sobol&ndash;Owen samples.</p>\n" +
+       baseline_sentence(res) + "\n"
        "<p><b>What is measured:</b> light transport only. Every camera ray of the reference and "
        "of every compared image goes through its pixel centre (no filter jitter), so two images "
        "differ only by how the light is estimated; that error (RMSE over pixels and RGB, radiance "
@@ -266,8 +277,12 @@ std::string build_html(const ReportResult& res, const nlohmann::ordered_json& js
   h += "<h2>Results at equal sample count (" + std::to_string(res.max_spp) + " spp)</h2>\n" +
        results_table(res, false);
   h += "<h2>Results at equal time (" + budget + ")</h2>\n" + results_table(res, true);
-  h += "<h3>At equal time, per sampler: the best projected entry against cone / power</h3>\n" +
+  h += "<h3>At equal time, per sampler: the best projected entry against the best cone "
+       "entry</h3>\n" +
        verdict_section(res);
+  h += "<h3>At equal time: each projected entry against cone with the same light selection "
+       "(the map's own effect)</h3>\n" +
+       same_selection_table(res);
   const auto& defs = json["definitions"];
   auto def = [&](const char* k) { return html_escape(defs[k].get<std::string>()); };
   h += "<p class=\"small\">MSE: " + def("mse") + ". relMSE: " + def("relmse") +
@@ -275,6 +290,8 @@ std::string build_html(const ReportResult& res, const nlohmann::ordered_json& js
        ". Efficiency: " + def("efficiency") + ". Ratios: " + def("rmse_vs_cone") + "; " +
        def("efficiency_vs_cone") + ".</p>\n";
 
+  h += "<h2>Where the method pays</h2>\n" + pays_section(res, "");
+  h += "<h2>Where it does not</h2>\n" + does_not_section(res);
   h += "<h2>Where the gain is</h2>\n" + regions_section(res);
   if (res.aa_reference) {
     h += "<h2>Secondary: anti-aliased comparison (" + std::to_string(res.max_spp) +

@@ -1,6 +1,7 @@
 // The tables and figure grids of index.html, from the ReportResult.
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include <nusselt/cap_geometry.h>
 
@@ -62,13 +63,79 @@ std::string results_table(const ReportResult& res, bool equal_time) {
   return h + "</table>\n";
 }
 
+std::string baseline_sentence(const ReportResult& res) {
+  std::string list;
+  for (size_t k = 0; k < res.baseline_keys.size() && k < std::size(kSamplers); ++k) {
+    const Entry& b = res.baseline_of(kSamplers[k]);
+    list += (list.empty() ? "" : ", ") + std::string(map_name(b.strategy.map)) + " / " +
+            rd::light_selection_name(b.strategy.selection) + " for " +
+            rd::sampler_name(kSamplers[k]);
+  }
+  return "<p class=\"baseline\"><b>The baseline</b> of every &ldquo;vs cone&rdquo; ratio is, per "
+         "sampler, the cone entry of any light selection with the lowest RMSE at equal time "
+         "here (" +
+         list +
+         "): the best a renderer could do with cone sampling on this scene, so that no ratio "
+         "flatters the projected maps with a weak baseline.</p>";
+}
+
+std::string same_selection_table(const ReportResult& res) {
+  if (res.same_selection.empty())
+    return "<p class=\"small\">(no projected entry has a cone entry with the same "
+           "selection)</p>\n";
+  std::string h = "<table class=\"results\" data-mode=\"same_selection\"><tr>" +
+                  std::string(kEntryHead) +
+                  "<th>RMSE</th><th>cone, same selection</th><th>RMSE</th><th>RMSE<br>ratio</th>"
+                  "<th>efficiency<br>ratio</th></tr>\n";
+  for (const SameSelection& q : res.same_selection) {
+    const Entry* e = nullptr;
+    for (const Entry& x : res.entries)
+      if (x.key == q.key) e = &x;
+    if (!e) continue;
+    h += "<tr data-key=\"" + q.key + "\">" + entry_cells(*e) + tdn(fmt(q.rmse)) +
+         td(q.cone_key) + tdn(fmt(q.cone_rmse)) +
+         ratio_cell(q.ratio, false, "same_selection_ratio") + ratio_cell(q.efficiency_ratio, true) +
+         "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+std::string pays_section(const ReportResult& res, const std::string& prefix) {
+  std::string h =
+      "<p>One cone sample (uniform in the cap's solid angle) estimates an unoccluded diffuse "
+      "point's irradiance from a cap of angular radius &alpha; at elevation &beta; with the "
+      "relative variance drawn below (computed by quadrature, not rendered); projected "
+      "sampling's is exactly 0 there. The contours are this scene's (shading point, light) "
+      "set-ups from the reference's pass: where they sit on the map is what the method can "
+      "gain here.</p>\n";
+  if (!res.variance_png.empty())
+    h += "<figure>" + img(prefix + res.variance_png, "cone relative variance over alpha, beta",
+                          "", "style=\"max-width:640px;width:100%\"") +
+         "</figure>\n";
+  for (const Finding& f : res.findings)
+    if (f.name == "pays")
+      h += "<p data-finding=\"" + f.name + "\">" + html_escape(f.text) + "</p>\n";
+  return h;
+}
+
+std::string does_not_section(const ReportResult& res) {
+  std::string h = "<ul class=\"findings\">\n";
+  int n = 0;
+  for (const Finding& f : res.findings)
+    if (f.name != "pays")
+      h += "<li data-finding=\"" + f.name + "\">" + html_escape(f.text) + "</li>\n", ++n;
+  if (!n) h += "<li>(no pixel-class pass: no per-region numbers)</li>\n";
+  return h + "</ul>\n";
+}
+
 std::string verdict_section(const ReportResult& res) {
   std::string h = "<ul class=\"verdict\">\n";
   for (const Verdict& v : res.verdicts)
     h += "<li class=\"" + std::string(v.holds ? "good" : "bad") + "\" data-sampler=\"" +
          rd::sampler_name(v.sampler) + "\"><b>" + rd::sampler_name(v.sampler) + ": " +
          (v.holds ? "projected sampling wins" : "projected sampling does not win") + "</b> (" +
-         fmt(v.ratio, 3) + "&times; the cone's RMSE). " + html_escape(v.why) + "</li>\n";
+         fmt(v.ratio, 3) + "&times; the cone's RMSE; best projected " + v.best_key +
+         " against best cone " + v.cone_key + "). " + html_escape(v.why) + "</li>\n";
   return h + "</ul>\n";
 }
 
@@ -91,7 +158,7 @@ std::string regions_section(const ReportResult& res) {
     for (bool equal_time : {true, false}) {
       h += "<h3>RMSE per region at " +
            std::string(equal_time ? "equal time" : "equal sample count") +
-           " (ratio to cone / power with the same sampler)</h3>\n<table class=\"results\"><tr>" +
+           " (ratio to the cone baseline of the same sampler)</h3>\n<table class=\"results\"><tr>" +
            kEntryHead;
       for (const Region& g : res.regions) h += "<th colspan=\"2\">" + g.name + "</th>";
       h += "</tr>\n";

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "report/findings.h"
 #include "report/phases.h"
 
 namespace nusselt::report {
@@ -31,15 +32,18 @@ std::vector<Crop> choose_crops(const ReportResult& res, int count) {
   const int W = ref.width, H = ref.height;
   const int side = std::max(8, std::min(W, H) / 5);
   const int cw = std::min(side, W), ch = std::min(side, H);
-  const Strategy radial{Map::radial, rd::LightSelection::irradiance};
-  auto errors = [&](const Strategy& st, rd::SamplerKind sa) -> const ErrorMaps& {
-    const Entry* e = res.find(st, sa);
-    return (e ? *e : res.entries.front()).equal_spp().errors;
+  // The cone baseline, and the projected entry a renderer would run per light sample
+  // (radial / irradiance, else the first projected entry).
+  auto errors = [&](rd::SamplerKind sa) -> const ErrorMaps& {
+    const Entry* e = res.find({Map::radial, rd::LightSelection::irradiance}, sa);
+    for (const Entry& x : res.entries)
+      if (!e && x.sampler == sa && x.strategy.map != Map::cone) e = &x;
+    return (e ? *e : res.baseline_of(sa)).equal_spp().errors;
   };
-  const ErrorMaps& cone_ind = errors(kStrategies[0], rd::SamplerKind::independent);
-  const ErrorMaps& rad_str = errors(radial, rd::SamplerKind::stratified);
-  const ErrorMaps& rad_ind = errors(radial, rd::SamplerKind::independent);
-  const ErrorMaps& rad_sob = errors(radial, rd::SamplerKind::sobol);
+  const ErrorMaps& cone_ind = res.baseline_of(rd::SamplerKind::independent).equal_spp().errors;
+  const ErrorMaps& rad_str = errors(rd::SamplerKind::stratified);
+  const ErrorMaps& rad_ind = errors(rd::SamplerKind::independent);
+  const ErrorMaps& rad_sob = errors(rd::SamplerKind::sobol);
   std::vector<double> lit(size_t(W) * size_t(H));
   for (size_t i = 0; i < lit.size(); ++i) lit[i] = luminance(ref, i) > 1e-4 ? 1.0 : 0.0;
   const SummedArea a_lit(W, H, lit), a_cone(W, H, cone_ind.rse), a_rstr(W, H, rad_str.rse),
@@ -51,11 +55,11 @@ std::vector<Crop> choose_crops(const ReportResult& res, int count) {
   };
   const std::vector<Criterion> criteria = {
       {"cone_worst", "where cone sampling is worst",
-       "highest mean relative squared error of cone / power / independent at the largest spp",
+       "highest mean relative squared error of the cone baseline (independent) at the largest spp",
        [&](const Rect& r) { return a_lit.sum(r) < min_lit ? -1.0 : a_cone.sum(r); }},
       {"largest_gain", "where projected sampling gains most",
-       "highest ratio of cone / power / independent error to radial / irradiance / stratified "
-       "error",
+       "highest ratio of the cone baseline's error (independent) to radial / irradiance / "
+       "stratified error",
        [&](const Rect& r) {
          return a_lit.sum(r) < min_lit ? -1.0 : (a_cone.sum(r) + tiny) / (a_rstr.sum(r) + tiny);
        }},
@@ -150,16 +154,13 @@ std::string label(const Entry& e) {
          rd::light_selection_name(e.strategy.selection);
 }
 
-// Where and why the best projected entry wins or loses at equal time, from the numbers.
+// Where and why the best projected entry wins or loses at equal time against the best
+// cone entry, from the numbers.
 Verdict verdict(const ReportResult& res, rd::SamplerKind sampler) {
   Verdict v;
   v.sampler = sampler;
-  const Entry& cone = *res.find(kStrategies[0], sampler);
-  const Entry* best = nullptr;
-  for (const Entry& e : res.entries)
-    if (e.sampler == sampler && e.strategy.map != Map::cone &&
-        (!best || e.equal_time.stats.rmse < best->equal_time.stats.rmse))
-      best = &e;
+  const Entry& cone = res.baseline_of(sampler);
+  const Entry* best = best_projected(res, sampler);
   v.cone_key = cone.key;
   v.cone_rmse = cone.equal_time.stats.rmse;
   if (!best) return v;
@@ -201,6 +202,41 @@ Verdict verdict(const ReportResult& res, rd::SamplerKind sampler) {
   return v;
 }
 
+// The baseline of each sampler: its cone entry with the lowest equal-time RMSE.
+void choose_baselines(ReportResult& res) {
+  res.baseline_keys.clear();
+  for (rd::SamplerKind sa : kSamplers) {
+    const Entry* best = nullptr;
+    for (const Entry& e : res.entries)
+      if (e.sampler == sa && e.strategy.map == Map::cone &&
+          (!best || e.equal_time.stats.rmse < best->equal_time.stats.rmse))
+        best = &e;
+    res.baseline_keys.push_back(best ? best->key : std::string());
+  }
+}
+
+std::vector<SameSelection> same_selection(const ReportResult& res) {
+  std::vector<SameSelection> out;
+  for (const Entry& e : res.entries) {
+    if (e.strategy.map == Map::cone) continue;
+    const Entry* c = res.find({Map::cone, e.strategy.selection}, e.sampler);
+    if (!c) continue;
+    SameSelection q;
+    q.key = e.key;
+    q.cone_key = c->key;
+    q.sampler = e.sampler;
+    q.selection = e.strategy.selection;
+    q.rmse = e.equal_time.stats.rmse;
+    q.cone_rmse = c->equal_time.stats.rmse;
+    q.ratio = q.cone_rmse > 0 ? q.rmse / q.cone_rmse : 0;
+    const double ce = c->equal_time.stats.mse * c->equal_time.seconds;
+    const double ee = e.equal_time.stats.mse * e.equal_time.seconds;
+    q.efficiency_ratio = ee > 0 ? ce / ee : 0;
+    out.push_back(q);
+  }
+  return out;
+}
+
 } // namespace
 
 void measure(const ReportOptions& o, ReportResult& res) {
@@ -236,6 +272,7 @@ void measure(const ReportOptions& o, ReportResult& res) {
       e.antialiased->unmasked = stats_where(e.antialiased->errors, away);
   }
 
+  choose_baselines(res);
   double smallest = -1;
   for (Entry& e : res.entries) {
     const Entry& cone = res.cone_of(e);
@@ -267,12 +304,18 @@ void measure(const ReportOptions& o, ReportResult& res) {
       if (e.antialiased && (s < 0 || e.antialiased->stats.mse < s)) s = e.antialiased->stats.mse;
     res.aa_reference->smallest_compared_mse = std::max(0.0, s);
   }
-  for (rd::SamplerKind sa : kSamplers)
-    if (res.find(kStrategies[0], sa)) res.verdicts.push_back(verdict(res, sa));
+  res.verdicts.clear();
+  for (size_t k = 0; k < std::size(kSamplers); ++k)
+    if (!res.baseline_keys[k].empty()) res.verdicts.push_back(verdict(res, kSamplers[k]));
+  res.same_selection = same_selection(res);
+  res.alpha_beta = summarize_alpha_beta(res.alpha_beta.counts);
+  res.findings = findings(res);
 
   // Error-map colour range (log10 of relative squared error): a 5-decade window whose top
-  // is the 99.5th percentile of the baseline (cone / power / independent) at the largest spp.
-  const double top = std::max(1e-12, quantile(res.entries.front().equal_spp().errors.rse, 0.995));
+  // is the 99.5th percentile of the cone baseline (independent) at the largest spp.
+  const double top = std::max(
+      1e-12,
+      quantile(res.baseline_of(rd::SamplerKind::independent).equal_spp().errors.rse, 0.995));
   res.vmax = std::ceil(std::log10(top));
   res.vmin = res.vmax - 5;
 }

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "common/array_io.h"
+#include "report/findings.h"
 #include "report/map_figure.h"
 #include "report/phases.h"
 #include "report/python_tools.h"
@@ -61,7 +62,9 @@ rd::Image class_image(const std::vector<rd::PixelClass>& cls, int W, int H) {
 
 ojson convergence_plots(const ReportResult& res) {
   // Colour: strategy (map and selection); line style and marker: sampler.
-  const char* colours[] = {"tab:red", "tab:olive", "tab:green", "tab:blue", "tab:purple"};
+  const char* colours[] = {"tab:red",    "tab:orange", "tab:brown", "tab:olive", "tab:green",
+                           "tab:cyan",   "tab:blue",   "tab:purple", "tab:pink", "tab:gray",
+                           "black",      "gold",       "navy"};
   const char* styles[] = {"-", "--", ":"};
   const char* markers[] = {"o", "s", "^"};
   const int spp0 = res.spp_list.front(), spp1 = res.max_spp;
@@ -230,6 +233,11 @@ void write_files(const ReportOptions& o, ReportResult& res, const fs::path& out,
     file(m.data, data.dump());
     res.map_figures.push_back(m);
   }
+  const std::string title = "one cone sample's relative variance at an unoccluded diffuse point "
+                            "(projected: 0) and this scene's set-ups";
+  file("data/cone_variance.json",
+       variance_figure_data({{res.scene, res.alpha_beta.counts}}, title).dump());
+  res.variance_png = o.plots ? "plots/cone_variance.png" : "";
   file("data/nusselt_plots.py", plot_script_source());
   progress.finish(0, 0);
 
@@ -242,6 +250,7 @@ void write_files(const ReportOptions& o, ReportResult& res, const fs::path& out,
     jobs.push_back({"errormaps", "data/errormaps.json", "."});
     jobs.push_back({"convergence", "data/convergence.json", "."});
     for (const MapFigureInfo& m : res.map_figures) jobs.push_back({"map", m.data, m.png});
+    jobs.push_back({"variance", "data/cone_variance.json", res.variance_png});
     file("data/plot_jobs.json", jobs.dump(ind));
     run_plot_script({"batch", "data/plot_jobs.json"}, out.string());
     progress.finish(0, progress.elapsed() - t0);

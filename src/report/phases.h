@@ -35,4 +35,25 @@ nlohmann::ordered_json to_json(const ReportResult& res);
 // index.html, from the result and its JSON (embedded for the viewer).
 std::string build_html(const ReportResult& res, const nlohmann::ordered_json& json);
 
+// One scene's whole report into o.output_dir: its result (the working images dropped),
+// results.json's content and the path of its index.html.
+struct SceneReport {
+  ReportResult result;
+  nlohmann::ordered_json json;
+  std::string index;
+};
+SceneReport report_scene(const ReportOptions& o);
+
+// The suite's page, from every scene's report (folders relative to the suite's).
+struct SuiteMember {
+  std::string name, folder;
+  const SceneReport* report = nullptr;
+};
+nlohmann::ordered_json suite_json(const std::vector<SuiteMember>& scenes,
+                                  const std::string& command, double total_seconds);
+std::string build_suite_html(const std::vector<SuiteMember>& scenes,
+                             const nlohmann::ordered_json& json, bool plots);
+// Writes a string to a file atomically (common/array_io).
+void write_text(const std::string& path, const std::string& text);
+
 } // namespace nusselt::report

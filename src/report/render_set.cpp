@@ -20,6 +20,37 @@ std::string entry_key(const Strategy& s, rd::SamplerKind sampler) {
   return strategy_key(s) + "_" + rd::sampler_name(sampler);
 }
 
+std::vector<Strategy> parse_entries(const std::string& text) {
+  std::vector<Strategy> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    start = end + 1;
+    const size_t colon = item.find(':');
+    Strategy st;
+    if (colon == std::string::npos || !parse_map(item.substr(0, colon).c_str(), &st.map) ||
+        !rd::parse_light_selection(item.substr(colon + 1), &st.selection))
+      throw std::invalid_argument("--entries: '" + item + "' is not MAP:SELECTION (maps " +
+                                  kMapChoices + "; selections as `nusselt render " +
+                                  "--light-selection`)");
+    bool seen = false;
+    for (const Strategy& o : out) seen = seen || (o.map == st.map && o.selection == st.selection);
+    if (!seen) out.push_back(st);
+  }
+  bool cone = false;
+  for (const Strategy& st : out) cone = cone || st.map == Map::cone;
+  if (!cone)
+    throw std::invalid_argument("--entries: at least one cone entry is needed (the baseline)");
+  return out;
+}
+
+std::vector<Strategy> default_strategies() {
+  std::string text;
+  for (const char* e : kDefaultEntries) text += (text.empty() ? "" : ",") + std::string(e);
+  return parse_entries(text);
+}
+
 const Entry* ReportResult::find(const Strategy& s, rd::SamplerKind sampler) const {
   for (const Entry& e : entries)
     if (e.strategy.map == s.map && e.strategy.selection == s.selection && e.sampler == sampler)
@@ -27,9 +58,25 @@ const Entry* ReportResult::find(const Strategy& s, rd::SamplerKind sampler) cons
   return nullptr;
 }
 
-const Entry& ReportResult::cone_of(const Entry& e) const {
-  const Entry* c = find(kStrategies[0], e.sampler);
-  return c ? *c : e;
+const Entry& ReportResult::baseline_of(rd::SamplerKind sampler) const {
+  for (size_t k = 0; k < baseline_keys.size() && k < std::size(kSamplers); ++k)
+    if (kSamplers[k] == sampler)
+      for (const Entry& e : entries)
+        if (e.key == baseline_keys[k]) return e;
+  for (const Entry& e : entries)
+    if (e.sampler == sampler && e.strategy.map == Map::cone) return e;
+  return entries.front();
+}
+
+std::vector<Strategy> ReportResult::strategies() const {
+  std::vector<Strategy> out;
+  for (const Entry& e : entries) {
+    bool seen = false;
+    for (const Strategy& o : out)
+      seen = seen || (o.map == e.strategy.map && o.selection == e.strategy.selection);
+    if (!seen) out.push_back(e.strategy);
+  }
+  return out;
 }
 
 std::shared_ptr<const rd::Scene> plan(const ReportOptions& o, ReportResult& res) {
@@ -42,7 +89,10 @@ std::shared_ptr<const rd::Scene> plan(const ReportOptions& o, ReportResult& res)
   res.max_spp = res.spp_list.back();
 
   std::shared_ptr<const rd::Scene> scene;
-  if (o.scene_path.empty()) {
+  if (!o.scene_xml.empty()) {
+    scene = rd::load_scene_string(o.scene_xml, o.scene_name + ".xml", o.defines, o.scene_dir);
+    res.scene = o.scene_name + " (generated)";
+  } else if (o.scene_path.empty()) {
     scene = rd::load_scene_string(rd::default_scene_xml(), "default.xml", o.defines);
     res.scene = "built-in default scene (scenes/default.xml)";
   } else {
@@ -86,7 +136,9 @@ std::shared_ptr<const rd::Scene> plan(const ReportOptions& o, ReportResult& res)
     aa.spp = 2 * std::max(1, spp / 2);
     res.aa_reference = aa;
   }
-  for (const Strategy& st : kStrategies) {
+  const std::vector<Strategy> strategies =
+      o.entries.empty() ? default_strategies() : parse_entries(o.entries);
+  for (const Strategy& st : strategies) {
     for (rd::SamplerKind sa : kSamplers) {
       Entry e;
       e.strategy = st;
@@ -177,6 +229,7 @@ void render_reference(Renderer& renderer, Reference& ref, const std::string& nam
       if (with_pass) {
         pass->pixel_class = std::move(r.pixel_class);
         pass->configurations = std::move(r.configurations);
+        pass->alpha_beta = std::move(r.alpha_beta);
       }
     }
     for (float& v : acc.rgb) v /= float(done);
@@ -196,6 +249,13 @@ void render_reference(Renderer& renderer, Reference& ref, const std::string& nam
   for (size_t i = 0; i < ref.image.rgb.size(); ++i) ref.image.rgb[i] = 0.5f * (a.rgb[i] + b.rgb[i]);
 }
 
+// The anti-aliased (secondary) comparison renders the entries of ReportOptions::aa_samplers.
+bool aa_entry(const ReportOptions& o, const Entry& e) {
+  for (const std::string& name : o.aa_samplers)
+    if (name == rd::sampler_name(e.sampler)) return true;
+  return false;
+}
+
 } // namespace
 
 void render_set(const ReportOptions& o, const rd::Scene& scene, ReportResult& res,
@@ -207,13 +267,17 @@ void render_set(const ReportOptions& o, const rd::Scene& scene, ReportResult& re
   for (int s : res.spp_list) list_units += s;
   // Units are spp; equal-time renders are counted at max_spp until measured.
   double total = res.reference.spp + (list_units + max_spp) * double(n);
-  if (res.aa_reference) total += res.aa_reference->spp + double(max_spp) * double(n);
+  if (res.aa_reference) {
+    total += res.aa_reference->spp;
+    for (const Entry& e : res.entries) total += aa_entry(o, e) ? max_spp : 0;
+  }
   progress.set_total(total);
 
   rd::RenderResult pass;
   render_reference(renderer, res.reference, "reference", o.error_clamp, progress, &pass);
   res.pixel_class = std::move(pass.pixel_class);
   res.configurations = std::move(pass.configurations);
+  res.alpha_beta.counts = std::move(pass.alpha_beta);
   if (res.pixel_class.size() != size_t(res.width) * size_t(res.height))
     res.pixel_class.clear(); // the renderer gave no pass: no per-region tables
 
@@ -241,11 +305,18 @@ void render_set(const ReportOptions& o, const rd::Scene& scene, ReportResult& re
   }
 
   // Equal time: the spp that fits the budget, predicted from the measured seconds per spp.
-  const Entry& baseline = res.entries.front(); // cone / power / independent
-  res.time_budget = o.time_budget ? *o.time_budget : baseline.runs.back().seconds;
+  // Default budget: the cheapest cone entry with the independent sampler at the largest spp.
+  const Entry* baseline = nullptr;
+  for (const Entry& e : res.entries)
+    if (e.strategy.map == Map::cone && e.sampler == rd::SamplerKind::independent &&
+        (!baseline || e.runs.back().seconds < baseline->runs.back().seconds))
+      baseline = &e;
+  if (!baseline) baseline = &res.entries.front();
+  res.time_budget = o.time_budget ? *o.time_budget : baseline->runs.back().seconds;
   res.time_budget_source =
       o.time_budget ? "--time-budget"
-                    : "time of " + baseline.key + " at " + std::to_string(max_spp) + " spp";
+                    : "time of " + baseline->key + " (the cheapest cone entry) at " +
+                          std::to_string(max_spp) + " spp";
   std::vector<int> planned;
   double units = 0;
   for (const Entry& e : res.entries) {
@@ -270,6 +341,7 @@ void render_set(const ReportOptions& o, const rd::Scene& scene, ReportResult& re
   render_reference(renderer, *res.aa_reference, "anti-aliased reference", o.error_clamp, progress,
                    nullptr);
   for (Entry& e : res.entries) {
+    if (!aa_entry(o, e)) continue;
     Run run;
     run.tag = "aa";
     progress.begin(e.key + " anti-aliased " + std::to_string(max_spp) + " spp");

@@ -36,15 +36,48 @@ std::string list_text(const std::vector<int>& v) {
 
 } // namespace
 
-std::string run_report(const ReportOptions& o) {
+namespace {
+
+// The images and per-pixel errors are needed only until the files are written.
+void drop_working_data(ReportResult& res) {
+  auto drop = [](Run& r) { r.image = {}, r.errors = {}; };
+  for (Entry& e : res.entries) {
+    for (Run& r : e.runs) drop(r);
+    drop(e.equal_time);
+    if (e.antialiased) drop(*e.antialiased);
+  }
+  res.reference.image = {}, res.reference.floor = {};
+  if (res.aa_reference) res.aa_reference->image = {}, res.aa_reference->floor = {};
+}
+
+} // namespace
+
+void write_text(const std::string& path, const std::string& text) {
+  write_file_atomic(path, text);
+}
+
+namespace {
+
+std::string dump_json(const nlohmann::ordered_json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+void make_report_dirs(const fs::path& out) {
+  for (const char* sub : {"images", "errors", "crops", "plots", "data", "exr"})
+    make_dirs(out / sub);
+}
+
+} // namespace
+
+SceneReport report_scene(const ReportOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
-  ReportResult res;
+  SceneReport rep;
+  ReportResult& res = rep.result;
   const std::shared_ptr<const rd::Scene> scene = plan(o, res);
   if (o.plots) check_plotting(); // fail before rendering, not after
 
   const fs::path out = o.output_dir.empty() ? fs::path("report") : fs::path(o.output_dir);
-  for (const char* sub : {"images", "errors", "crops", "plots", "data", "exr"})
-    make_dirs(out / sub);
+  make_report_dirs(out);
 
   Progress progress(o.progress);
   progress.message("nusselt report: " + res.scene + " at " + std::to_string(res.width) + "x" +
@@ -55,18 +88,21 @@ std::string run_report(const ReportOptions& o) {
   render_set(o, *scene, res, progress);
   measure(o, res);
   write_files(o, res, out, progress);
+  drop_working_data(res);
 
   res.total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const nlohmann::ordered_json json = to_json(res);
-  const auto dump = [](const nlohmann::ordered_json& j, int indent) {
-    return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-  };
-  write_file_atomic((out / "results.json").string(), dump(json, 1) + "\n");
+  rep.json = to_json(res);
+  write_file_atomic((out / "results.json").string(), dump_json(rep.json, 1) + "\n");
   const fs::path index = out / "index.html";
-  write_file_atomic(index.string(), build_html(res, json));
+  write_file_atomic(index.string(), build_html(res, rep.json));
   progress.end();
-  return index.string();
+  rep.index = index.string();
+  return rep;
+}
+
+std::string run_report(const ReportOptions& o) {
+  return report_scene(o).index;
 }
 
 } // namespace nusselt::report

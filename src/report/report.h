@@ -8,6 +8,7 @@
 // (anti-aliased) comparison at the largest spp is the secondary table.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ struct CropRequest {
 
 struct ReportOptions {
   std::string scene_path;                     // empty: the built-in default scene
+  std::string scene_xml, scene_name;          // a generated scene (replaces scene_path)
+  std::string scene_dir = ".";                // its base folder (relative file names)
+  std::string entries; // "map:selection,..." (parse_entries); empty: kDefaultEntries
   std::map<std::string, std::string> defines; // scene $parameters
   std::string output_dir = "report";
   std::vector<int> spp_list{1, 4, 16, 64};
@@ -29,6 +33,7 @@ struct ReportOptions {
                                      // at the largest spp of the list
   int reference_spp = 0;             // 0: 16 x the largest spp, at least 1024
   bool antialiased = true;           // also the filter-jittered comparison (secondary)
+  std::vector<std::string> aa_samplers{"sobol"}; // its entries: those with these samplers
   int aa_reference_spp = 0;          // its reference; 0: as reference_spp
   int width = 0, height = 0;         // 0: the scene's film, longer side at most kDefaultSize
   int threads = 0;                   // 0: all cores
@@ -48,6 +53,30 @@ constexpr int kDefaultSize = 256;
 // Runs the whole report; throws std::runtime_error (or render::SceneError) on failure.
 // Returns the path of index.html.
 std::string run_report(const ReportOptions& options);
+
+// A scene of a suite: a file (path; relative ones against the scenes folder when it is a
+// built-in suite's) or a generator of its XML; empty path and no generator: the built-in
+// scene. The sizes override ReportOptions' where set (0 / empty: the options').
+struct SuiteScene {
+  std::string name;
+  std::string path;
+  std::function<std::string()> generate;
+  int width = 0;
+  std::vector<int> spp_list;
+  int reference_spp = 0;
+};
+
+// The built-in suite (`nusselt report --suite`), its files resolved in scenes_folder().
+std::vector<SuiteScene> builtin_suite();
+// $NUSSELT_SCENES_DIR, else the source tree's scenes/ (a build), else the installed copy.
+std::string scenes_folder();
+
+// Several scenes: each its own report in OUTPUT/<name>/, and OUTPUT/index.html with the
+// summary (scene x sampler: best projected against best cone at equal time) and a section
+// per scene; OUTPUT/results.json holds every scene's results. `explicit_sizes`: the
+// options' width / spp list / reference spp were given and win over the suite's.
+std::string run_suite(const ReportOptions& base, const std::vector<SuiteScene>& scenes,
+                      bool explicit_sizes);
 
 // Map-figure configurations of the report (name, alpha, beta).
 struct MapConfig {

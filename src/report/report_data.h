@@ -24,14 +24,23 @@ struct Strategy {
   rd::LightSelection selection = rd::LightSelection::all;
 };
 
-// Cone with power selection (what a renderer does today) first: the baseline.
-constexpr Strategy kStrategies[] = {
-    {Map::cone, rd::LightSelection::power},   {Map::parallel, rd::LightSelection::irradiance},
-    {Map::parallel, rd::LightSelection::all}, {Map::radial, rd::LightSelection::irradiance},
-    {Map::radial, rd::LightSelection::all},
+// The default entries, "map:selection", one per line (cone first: the baselines). A
+// selection added to render::LightSelection is one more line here, e.g. "cone:bvh" or
+// "radial:tree".
+constexpr const char* kDefaultEntries[] = {
+    "cone:all",           "cone:uniform",  "cone:power",
+    "parallel:all",       "radial:all",    "hybrid:all",
+    "parallel:irradiance", "radial:irradiance", "hybrid:irradiance",
 };
 constexpr rd::SamplerKind kSamplers[] = {rd::SamplerKind::independent, rd::SamplerKind::stratified,
                                          rd::SamplerKind::sobol};
+
+// "cone:all,radial:irradiance" -> strategies, in that order, without repeats. Maps by the
+// core's parse_map, selections by render::parse_light_selection, so that every map and
+// selection either knows is accepted. Throws std::invalid_argument naming a bad item.
+std::vector<Strategy> parse_entries(const std::string& text);
+// kDefaultEntries.
+std::vector<Strategy> default_strategies();
 
 // "radial_irradiance"
 std::string strategy_key(const Strategy& s);
@@ -55,7 +64,7 @@ struct Run {
   double hdr_mse = 0;                   // unclamped
   std::vector<ErrorStats> crop_stats;   // one per ReportResult::crops
   std::vector<ErrorStats> region_stats; // one per ReportResult::regions
-  // Against the cone baseline of the same sampler and mode.
+  // Against the cone baseline of the same sampler (ReportResult::baseline_of) and mode.
   double efficiency = 0, rmse_vs_cone = 0, mse_vs_cone = 0, efficiency_vs_cone = 0;
   std::optional<ErrorStats> unmasked; // AA runs: outside the emitters' filter footprint
   // Working data (not in results.json).
@@ -105,14 +114,41 @@ struct Region {
   double reference_estimated_mse = 0;
 };
 
-// Per sampler at equal time: the best projected entry against cone.
+// Per sampler at equal time: the best projected entry against the best cone entry of any
+// selection (the baseline of that sampler).
 struct Verdict {
   rd::SamplerKind sampler = rd::SamplerKind::independent;
-  std::string best_key, cone_key;
+  std::string best_key, cone_key; // cone_key: the best cone entry (= best_cone)
   double best_rmse = 0, cone_rmse = 0, ratio = 0;
-  bool holds = false; // best projected RMSE < cone RMSE
+  bool holds = false; // best projected RMSE < best cone RMSE
   std::string why;    // where and why, with the numbers (also when it holds)
 };
+
+// At equal time: a projected entry against cone with the same light selection and sampler
+// (the map's own effect).
+struct SameSelection {
+  std::string key, cone_key;
+  rd::SamplerKind sampler = rd::SamplerKind::independent;
+  rd::LightSelection selection = rd::LightSelection::all;
+  double rmse = 0, cone_rmse = 0, ratio = 0, efficiency_ratio = 0;
+};
+
+// Where the method pays and where it does not: one computed sentence each, with numbers.
+struct Finding {
+  std::string name; // "small_lights" | "glossy_mis" | "shadow" | "pays"
+  std::string text;
+};
+
+// A coarse 2-D histogram of (alpha, beta) set-ups (render::RenderResult::alpha_beta).
+struct AlphaBeta {
+  std::vector<uint64_t> counts; // render::kAlphaBins x render::kBetaBins, alpha major
+  uint64_t total = 0;
+  double median_alpha = 0;            // radians
+  double small_fraction = 0;          // alpha < kSmallAlpha
+  double horizon_fraction = 0;        // |beta| < alpha (the cap crosses the horizon)
+  double mean_cone_relvar = 0;        // of one cone sample, over the set-ups (unoccluded)
+};
+constexpr double kSmallAlpha = 0.05; // radians: "small lights" (about 3 degrees)
 
 struct MapFigureInfo {
   std::string name, label, configuration, png, data;
@@ -138,14 +174,23 @@ struct ReportResult {
   std::vector<rd::PixelClass> pixel_class; // the reference's pass (working data)
   int aa_filter_radius = 2;                // pixels: the emitters' footprint in AA renders
   std::vector<uint64_t> configurations;    // by nusselt::Configuration value; may be empty
-  std::vector<Verdict> verdicts;
+  std::vector<Verdict> verdicts;          // one per sampler
+  std::vector<SameSelection> same_selection; // one per projected entry with a cone twin
+  std::vector<Finding> findings;
+  AlphaBeta alpha_beta;
+  std::string variance_png; // plots/cone_variance.png (plots only)
   std::vector<std::string> convergence_plots;
   std::vector<MapFigureInfo> map_figures;
   bool plots = true;
   double total_seconds = 0;
 
   const Entry* find(const Strategy& s, rd::SamplerKind sampler) const;
-  const Entry& cone_of(const Entry& e) const; // the baseline with e's sampler
+  // The baseline of a sampler: the cone entry with the lowest equal-time RMSE (set by
+  // measure(); before, the first cone entry).
+  std::vector<std::string> baseline_keys; // per kSamplers
+  const Entry& baseline_of(rd::SamplerKind sampler) const;
+  const Entry& cone_of(const Entry& e) const { return baseline_of(e.sampler); }
+  std::vector<Strategy> strategies() const; // of the entries, in order, without repeats
 };
 
 } // namespace nusselt::report

@@ -100,10 +100,23 @@ ojson definitions(const ReportResult& res) {
                                  : "wall-clock seconds of the render"},
       {"seconds_per_sample", "seconds / camera samples (pixels x spp): the cost per sample"},
       {"efficiency", "1 / (MSE x seconds)"},
-      {"rmse_vs_cone", "RMSE / RMSE of cone sampling (power selection) with the same sampler "
+      {"baseline", "per sampler, the cone entry of any light selection with the lowest RMSE at "
+                   "equal time (`baselines`): the best a renderer could do with cone sampling "
+                   "here, so that no ratio flatters the projected maps by a weak baseline"},
+      {"rmse_vs_cone", "RMSE / RMSE of the cone baseline with the same sampler and mode "
                        "(< 1: better)"},
-      {"efficiency_vs_cone", "efficiency / efficiency of cone sampling (power selection) with "
-                             "the same sampler (> 1: better)"},
+      {"efficiency_vs_cone", "efficiency / efficiency of the cone baseline with the same "
+                             "sampler and mode (> 1: better)"},
+      {"cost_vs_cone", "seconds per sample / the cone baseline's"},
+      {"equal_time_verdict", "per sampler at equal time: the best projected entry against the "
+                             "best cone entry of any selection (best_cone), both named"},
+      {"same_selection", "at equal time: each projected entry against cone with the same "
+                         "light selection and sampler (the map's own effect)"},
+      {"alpha_beta", "the reference pass's (shading point, light) set-ups by the cap's angular "
+                     "radius alpha and elevation beta (radians; alpha bins log-spaced)"},
+      {"cone_relative_variance", "Var/E^2 of one cone sample's estimate of an unoccluded "
+                                 "diffuse point's irradiance from the cap (quadrature); the "
+                                 "projected maps' is 0"},
       {"regions", "pixel classes of the reference's pass at the pixel centres (diffuse: every "
                   "tested light sample unoccluded; penumbra: some; shadow: none; glossy: any "
                   "non-diffuse surface)"},
@@ -113,6 +126,21 @@ ojson definitions(const ReportResult& res) {
                              "filter footprint sees an emitter directly"},
       {"rate", "least-squares slope of log10 MSE against log10 spp (or seconds)"},
   };
+}
+
+ojson alpha_beta_json(const AlphaBeta& ab) {
+  std::vector<double> ae, be;
+  for (int i = 0; i <= rd::kAlphaBins; ++i) ae.push_back(rd::alpha_bin_edge(i));
+  for (int k = 0; k <= rd::kBetaBins; ++k) be.push_back(rd::beta_bin_edge(k));
+  return {{"alpha_edges", ae},
+          {"beta_edges", be},
+          {"counts", ab.counts},
+          {"total", ab.total},
+          {"median_alpha", ab.median_alpha},
+          {"small_alpha", kSmallAlpha},
+          {"small_fraction", ab.small_fraction},
+          {"horizon_fraction", ab.horizon_fraction},
+          {"mean_cone_relative_variance", ab.mean_cone_relvar}};
 }
 
 } // namespace
@@ -169,6 +197,10 @@ ojson to_json(const ReportResult& res) {
         {"fraction", total > 0 ? double(res.configurations[k]) / double(total) : 0.0}};
   j["configurations"] = conf;
 
+  ojson baselines = ojson::array();
+  for (size_t k = 0; k < res.baseline_keys.size() && k < std::size(kSamplers); ++k)
+    baselines.push_back({{"sampler", rd::sampler_name(kSamplers[k])}, {"key", res.baseline_keys[k]}});
+  j["baselines"] = baselines;
   ojson rs = ojson::array();
   for (const Entry& e : res.entries) {
     ojson r;
@@ -198,13 +230,31 @@ ojson to_json(const ReportResult& res) {
   for (const Verdict& v : res.verdicts)
     verdicts.push_back({{"sampler", rd::sampler_name(v.sampler)},
                         {"best_projected", v.best_key},
+                        {"best_cone", v.cone_key},
                         {"cone", v.cone_key},
                         {"best_rmse", v.best_rmse},
+                        {"best_cone_rmse", v.cone_rmse},
                         {"cone_rmse", v.cone_rmse},
                         {"rmse_ratio", v.ratio},
                         {"projected_wins", v.holds},
                         {"explanation", v.why}});
   j["equal_time_verdict"] = verdicts;
+  ojson same = ojson::array();
+  for (const SameSelection& q : res.same_selection)
+    same.push_back({{"key", q.key},
+                    {"cone", q.cone_key},
+                    {"sampler", rd::sampler_name(q.sampler)},
+                    {"selection", rd::light_selection_name(q.selection)},
+                    {"rmse", q.rmse},
+                    {"cone_rmse", q.cone_rmse},
+                    {"rmse_ratio", q.ratio},
+                    {"efficiency_ratio", q.efficiency_ratio}});
+  j["same_selection"] = same;
+  ojson findings = ojson::array();
+  for (const Finding& f : res.findings) findings.push_back({{"name", f.name}, {"text", f.text}});
+  j["findings"] = findings;
+  j["alpha_beta"] = alpha_beta_json(res.alpha_beta);
+  if (!res.variance_png.empty()) j["cone_variance_png"] = res.variance_png;
   j["convergence_plots"] = res.convergence_plots;
   ojson maps = ojson::array();
   for (const MapFigureInfo& m : res.map_figures)
