@@ -268,7 +268,7 @@ def cmd_variance(args):
                 fontsize=7)
     ae, be = np.asarray(d["alpha_edges"], float), np.asarray(d["beta_edges"], float)
     ac, bc = np.sqrt(ae[:-1] * ae[1:]), np.degrees(0.5 * (be[:-1] + be[1:]))
-    colours = ["tab:red", "tab:orange", "white", "tab:pink", "tab:cyan", "yellow"]
+    colours = ["tab:red", "white", "tab:orange", "magenta", "cyan", "black"]
     handles = []
     for k, o in enumerate(d.get("overlays", [])):
         f = np.asarray(o["fraction"], float).reshape(len(ac), len(bc))

@@ -164,12 +164,10 @@ std::string regions_section(const ReportResult& res) {
       h += "</tr>\n";
       for (const Entry& e : res.entries) {
         const Run& x = equal_time ? e.equal_time : e.equal_spp();
-        const Run& c = equal_time ? res.cone_of(e).equal_time : res.cone_of(e).equal_spp();
         h += "<tr>" + entry_cells(e);
-        for (size_t k = 0; k < res.regions.size(); ++k) {
-          const double r = x.region_stats[k].rmse, cr = c.region_stats[k].rmse;
-          h += tdn(fmt(r)) + ratio_cell(cr > 0 ? r / cr : 0, false);
-        }
+        for (size_t k = 0; k < res.regions.size(); ++k)
+          h += tdn(fmt(x.region_stats[k].rmse)) +
+               ratio_cell(k < x.region_rmse_vs_cone.size() ? x.region_rmse_vs_cone[k] : 0, false);
         h += "</tr>\n";
       }
       h += "</table>\n";

@@ -135,6 +135,11 @@ void compare(Run& run, const Run& cone) {
   run.rmse_vs_cone = cone.stats.rmse > 0 ? run.stats.rmse / cone.stats.rmse : 0;
   run.mse_vs_cone = cone.stats.mse > 0 ? run.stats.mse / cone.stats.mse : 0;
   run.efficiency_vs_cone = ceff > 0 ? run.efficiency / ceff : 0;
+  run.region_rmse_vs_cone.clear();
+  for (size_t k = 0; k < run.region_stats.size() && k < cone.region_stats.size(); ++k) {
+    const double c = cone.region_stats[k].rmse;
+    run.region_rmse_vs_cone.push_back(c > 0 ? run.region_stats[k].rmse / c : 0);
+  }
 }
 
 Fit fit(const std::vector<double>& x, const std::vector<double>& y) {

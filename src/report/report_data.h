@@ -64,6 +64,7 @@ struct Run {
   double hdr_mse = 0;                   // unclamped
   std::vector<ErrorStats> crop_stats;   // one per ReportResult::crops
   std::vector<ErrorStats> region_stats; // one per ReportResult::regions
+  std::vector<double> region_rmse_vs_cone; // per region: RMSE / the cone baseline's
   // Against the cone baseline of the same sampler (ReportResult::baseline_of) and mode.
   double efficiency = 0, rmse_vs_cone = 0, mse_vs_cone = 0, efficiency_vs_cone = 0;
   std::optional<ErrorStats> unmasked; // AA runs: outside the emitters' filter footprint

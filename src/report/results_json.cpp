@@ -42,8 +42,11 @@ ojson run_json(const ReportResult& res, const Entry& e, const Run& r) {
   if (r.files) j["exr"] = "exr/" + base + ".exr";
   if (!r.region_stats.empty()) {
     ojson g = ojson::object();
-    for (size_t k = 0; k < res.regions.size(); ++k)
-      g[res.regions[k].name] = stats_json(r.region_stats[k]);
+    for (size_t k = 0; k < res.regions.size(); ++k) {
+      ojson q = stats_json(r.region_stats[k]);
+      if (k < r.region_rmse_vs_cone.size()) q["rmse_vs_cone"] = r.region_rmse_vs_cone[k];
+      g[res.regions[k].name] = q;
+    }
     j["regions"] = g;
   }
   if (!r.crop_stats.empty()) {

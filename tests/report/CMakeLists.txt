@@ -19,7 +19,7 @@ if(TARGET nusselt AND NUSSELT_SYSTEM_PYTHON)
     add_test(NAME report.browser
       COMMAND ${NUSSELT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
               --nusselt $<TARGET_FILE:nusselt> --chromium "${NUSSELT_CHROMIUM}"
-              --out ${CMAKE_CURRENT_BINARY_DIR}/browser)
-    set_tests_properties(report.browser PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+              --out ${CMAKE_CURRENT_BINARY_DIR}/browser --scenes ${PROJECT_SOURCE_DIR}/scenes)
+    set_tests_properties(report.browser PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
   endif()
 endif()

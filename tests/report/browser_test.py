@@ -6,6 +6,7 @@ error (the page writes its own check into #nusselt-check), and save a screenshot
 
 Exit status: 0 pass, 1 fail, 77 skip (no Chromium / no matplotlib)."""
 import argparse
+import html
 import html.parser
 import json
 import os
@@ -25,8 +26,9 @@ def fail(msg):
 class Refs(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
-        self.refs, self.imgs, self.cells = [], 0, []
+        self.refs, self.imgs, self.cells, self.nums = [], 0, [], []
         self._cell = None
+        self._num = None
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
@@ -37,15 +39,62 @@ class Refs(html.parser.HTMLParser):
                 self.refs.append(a[k])
         if tag == "td" and "data-key" in a:
             self._cell = [a["data-key"], ""]
+        if tag == "td" and "num" in (a.get("class") or "").split():
+            self._num = ""
 
     def handle_data(self, data):
         if self._cell is not None:
             self._cell[1] += data
+        if self._num is not None:
+            self._num += data
 
     def handle_endtag(self, tag):
         if tag == "td" and self._cell is not None:
             self.cells.append(tuple(self._cell))
             self._cell = None
+        if tag == "td" and self._num is not None:
+            self.nums.append(self._num)
+            self._num = None
+
+
+def json_numbers(node, out):
+    if isinstance(node, bool):
+        return
+    if isinstance(node, (int, float)):
+        out.append(node)
+    elif isinstance(node, dict):
+        for v in node.values():
+            json_numbers(v, out)
+    elif isinstance(node, list):
+        for v in node:
+            json_numbers(v, out)
+
+
+def check_numbers_in_json(cells, res, what):
+    """Every number in a table cell of the page is a number of results.json as the page
+    formats them (%.3g / %.4g, fixed decimals, percent, microseconds)."""
+    values = []
+    json_numbers(res, values)
+    shown = set()
+    for v in values:
+        for scale in (1, 100, 1e6):
+            x = v * scale
+            for f in ("%.3g", "%.4g", "%.1f", "%.2f", "%.3f"):
+                shown.add(f % x)
+            if float(x).is_integer():
+                shown.add("%d" % x)
+    bad = []
+    for text in cells:
+        t = text.replace("\u00d7", "").replace("%", "").strip()
+        if t.startswith("N"):
+            t = t[1:]
+        if not t or t == "n/a":
+            continue
+        if t not in shown:
+            bad.append(text)
+    if bad:
+        fail("%s: numbers on the page that are not in results.json: %s" % (what, bad[:10]))
+    print("%s: %d table numbers, all in results.json" % (what, len(cells)))
 
 
 def chromium_args(chromium, profile):
@@ -54,11 +103,42 @@ def chromium_args(chromium, profile):
             "--disable-sync", "--user-data-dir=" + profile, "--virtual-time-budget=5000"]
 
 
+def browser_check(chromium, index, imgs, shot):
+    """Headless Chromium: the page's own check (every image loads, no script or console
+    error), then a screenshot."""
+    profile = tempfile.mkdtemp(prefix="nusselt-chromium-")
+    try:
+        url = "file://" + index
+        d = subprocess.run(chromium_args(chromium, profile) + ["--dump-dom", url],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=90)
+        m = re.search(r'<div id="nusselt-check"[^>]*data-status="(\w+)"[^>]*>([^<]*)</div>', d.stdout)
+        if not m:
+            fail("no #nusselt-check in the DOM (page script did not run?)\n" + d.stderr[-2000:])
+        status, detail = m.group(1), json.loads(m.group(2) or "{}")
+        print("browser check: %s %s" % (status, detail))
+        if status != "ok":
+            fail("page check: %s" % detail)
+        if detail.get("images") != imgs:
+            fail("the browser saw %s images, the page has %d" % (detail.get("images"), imgs))
+        s = subprocess.run(chromium_args(chromium, profile) +
+                           ["--window-size=1280,2400", "--screenshot=" + shot, url],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=90)
+        with open(shot, "rb") if os.path.exists(shot) else open(os.devnull, "rb") as f:
+            head = f.read(8)
+        if head != b"\x89PNG\r\n\x1a\n":
+            fail("no screenshot\n" + s.stderr[-2000:])
+        print("screenshot: %s" % shot)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--nusselt", required=True)
     ap.add_argument("--chromium", default="")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--scenes", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                    "..", "..", "scenes"))
     a = ap.parse_args()
     chromium = a.chromium if a.chromium and not a.chromium.endswith("NOTFOUND") else \
         shutil.which("chromium") or shutil.which("chromium-browser")
@@ -118,59 +198,93 @@ def main():
         for mode in ("equal_spp", "equal_time"):
             if "%.4g" % r_[mode]["rmse"] not in page:
                 fail("RMSE %s of %s/%s missing from the page" % (r_[mode]["rmse"], r_["key"], mode))
-    # Every strategy x light selection x sampler of the comparison, the baseline first.
+    check_numbers_in_json(p.nums, res, "report page")
+    same = ["%.3g" % q["rmse_ratio"] for q in res["same_selection"]]
+    if shown.get("same_selection_ratio", []) != same:
+        fail("same-selection ratios %s != results.json %s" % (shown.get("same_selection_ratio"), same))
+    # Every map x light selection x sampler of the default entries, cone first.
     combos = [(r_["strategy"], r_["selection"], r_["sampler"]) for r_ in res["results"]]
-    want = [(m, s, x) for m, s in (("cone", "power"), ("parallel", "irradiance"),
-                                   ("parallel", "all"), ("radial", "irradiance"),
-                                   ("radial", "all"))
+    want = [(m, s, x) for m, s in (("cone", "all"), ("cone", "uniform"), ("cone", "power"),
+                                   ("parallel", "all"), ("radial", "all"), ("hybrid", "all"),
+                                   ("parallel", "irradiance"), ("radial", "irradiance"),
+                                   ("hybrid", "irradiance"))
             for x in ("independent", "stratified", "sobol")]
-    if combos != want:
-        fail("results are %s, expected %s" % (combos, want))
-    # The page says what is measured, and gives the equal-time verdict of every sampler
-    # with its ratio (also when projected sampling does not win).
+    if combos[:len(want)] != want:
+        fail("results are %s, expected %s first" % (combos, want))
+    # The page says what is measured, names the baseline, and gives both equal-time
+    # verdicts of every sampler with their ratios (also when projected sampling does not win).
     if "light transport only" not in page or not res["reference"]["pixel_centers"]:
         fail("the page does not say that the primary error is light transport only")
+    if 'class="baseline"' not in page:
+        fail("the page does not say which cone entry is the baseline")
     for v in res["equal_time_verdict"]:
         if 'data-sampler="%s"' % v["sampler"] not in page or \
-                "%.3g&times; the cone's RMSE" % v["rmse_ratio"] not in page:
+                "%.3g&times; the cone's RMSE" % v["rmse_ratio"] not in page or \
+                "against best cone %s" % v["best_cone"] not in page:
             fail("equal-time verdict for %s missing from the page" % v["sampler"])
-        print("equal time, %s: best %s, %.3gx cone (%s)" % (
-            v["sampler"], v["best_projected"], v["rmse_ratio"],
+        if v["best_cone"] != v["cone"] or not v["best_cone"].startswith("cone_"):
+            fail("verdict %s: best_cone %s" % (v["sampler"], v["best_cone"]))
+        print("equal time, %s: best %s, %.3gx best cone %s (%s)" % (
+            v["sampler"], v["best_projected"], v["rmse_ratio"], v["best_cone"],
             "wins" if v["projected_wins"] else "does not win"))
-    for r_ in res["results"]:
-        if "antialiased" not in r_ or "%.4g" % r_["antialiased"]["rmse"] not in page:
+    aa = [r_ for r_ in res["results"] if "antialiased" in r_]
+    if not aa or any(r_["sampler"] != "sobol" for r_ in aa):
+        fail("the anti-aliased table should hold the sobol entries: %s" % [r_["key"] for r_ in aa])
+    for r_ in aa:
+        if "%.4g" % r_["antialiased"]["rmse"] not in page:
             fail("anti-aliased (secondary) RMSE of %s missing from the page" % r_["key"])
+    for f in res["findings"]:
+        if html.escape(f["text"], quote=False) not in page:
+            fail("finding %s missing from the page" % f["name"])
+    if res["plots"] and res.get("cone_variance_png") not in p.refs:
+        fail("the cone-variance figure is not on the page")
     for g in res["regions"]:
         for r_ in res["results"]:
             if "%.4g" % r_["equal_time"]["regions"][g["name"]]["rmse"] not in page:
                 fail("region %s RMSE of %s missing from the page" % (g["name"], r_["key"]))
 
-    # Headless Chromium: the page's own check, then a screenshot.
-    profile = tempfile.mkdtemp(prefix="nusselt-chromium-")
-    try:
-        url = "file://" + index
-        d = subprocess.run(chromium_args(chromium, profile) + ["--dump-dom", url],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=90)
-        m = re.search(r'<div id="nusselt-check"[^>]*data-status="(\w+)"[^>]*>([^<]*)</div>', d.stdout)
-        if not m:
-            fail("no #nusselt-check in the DOM (page script did not run?)\n" + d.stderr[-2000:])
-        status, detail = m.group(1), json.loads(m.group(2) or "{}")
-        print("browser check: %s %s" % (status, detail))
-        if status != "ok":
-            fail("page check: %s" % detail)
-        if detail.get("images") != p.imgs:
-            fail("the browser saw %s images, the page has %d" % (detail.get("images"), p.imgs))
-        shot = os.path.join(out, "screenshot.png")
-        s = subprocess.run(chromium_args(chromium, profile) +
-                           ["--window-size=1280,2400", "--screenshot=" + shot, url],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=90)
-        with open(shot, "rb") if os.path.exists(shot) else open(os.devnull, "rb") as f:
-            head = f.read(8)
-        if head != b"\x89PNG\r\n\x1a\n":
-            fail("no screenshot\n" + s.stderr[-2000:])
-        print("screenshot: %s" % shot)
-    finally:
-        shutil.rmtree(profile, ignore_errors=True)
+    browser_check(chromium, index, p.imgs, os.path.join(out, "screenshot.png"))
+
+    # Several scenes: a report per scene and the suite's page with the summary.
+    suite = os.path.join(out, "suite")
+    scenes = [os.path.join(a.scenes, "suite", n + ".xml") for n in ("mis_plates", "studio")]
+    cmd = [a.nusselt, "report"] + scenes + [
+        "--width", "48", "--spp-list", "1,2", "--ref-spp", "32", "--no-antialiased",
+        "--threads", "2", "-q", "-o", suite]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(r.stdout, end="")
+    if r.returncode != 0:
+        fail("nusselt report SCENE SCENE exited %d" % r.returncode)
+    sindex = os.path.join(suite, "index.html")
+    with open(sindex, encoding="utf-8") as f:
+        spage = f.read()
+    with open(os.path.join(suite, "results.json")) as f:
+        sres = json.load(f)
+    sp = Refs()
+    sp.feed(spage)
+    for ref in sp.refs:
+        if not re.match(r"^(data:|#)", ref) and not os.path.exists(os.path.join(suite, ref)):
+            fail("suite page: broken reference %s" % ref)
+    names = [x["name"] for x in sres["scenes"]]
+    if names != ["mis_plates", "studio"]:
+        fail("suite scenes %s" % names)
+    rows = [(x["scene"], x["sampler"]) for x in sres["summary"]]
+    if rows != [(n, x) for n in names for x in ("independent", "stratified", "sobol")]:
+        fail("suite summary rows %s" % rows)
+    sshown = [t.replace("\u00d7", "").strip() for k, t in sp.cells if k == "suite_ratio"]
+    if sshown != ["%.3g" % x["rmse_ratio"] for x in sres["summary"]]:
+        fail("suite summary ratios %s != results.json" % sshown)
+    for x in sres["scenes"]:
+        if not os.path.exists(os.path.join(suite, x["index"])):
+            fail("no page for scene %s" % x["name"])
+        for r_ in x["results"]["results"]:
+            if "%.4g" % r_["equal_time"]["rmse"] not in spage:
+                fail("suite page lacks %s/%s's equal-time RMSE" % (x["name"], r_["key"]))
+        for q in x["results"]["same_selection"]:
+            if "%.3g" % q["rmse_ratio"] not in spage:
+                fail("suite page lacks %s/%s's same-selection ratio" % (x["name"], q["key"]))
+    check_numbers_in_json(sp.nums, sres, "suite page")
+    browser_check(chromium, sindex, sp.imgs, os.path.join(out, "screenshot_suite.png"))
     print("PASS (%.1f s)" % (time.time() - t0))
     return 0
 
