@@ -68,7 +68,7 @@ int cmd_report(int argc, char** argv) {
                "report");
   std::vector<std::string> scenes;
   std::string output = "report", spp_list = "1,4,16,64", timing = "cpu", entries;
-  std::string aa_samplers = "sobol";
+  std::string aa_samplers = "sobol", reference = "radial:all";
   bool suite = false;
   std::vector<std::string> defines, crops;
   double time_budget = 0;
@@ -87,6 +87,9 @@ int cmd_report(int argc, char** argv) {
                  "cone|parallel|radial|hybrid; selections as `nusselt render "
                  "--light-selection`); at least one cone entry. Default: cone with "
                  "all/uniform/power, parallel/radial/hybrid with all/irradiance");
+  app.add_option("--reference", reference,
+                 "the reference's MAP:SELECTION (Sobol sampler, pixel centres; default "
+                 "radial:all; with many lights e.g. radial:irradiance)");
   app.add_option("--aa-samplers", aa_samplers,
                  "samplers whose entries the anti-aliased (secondary) table renders, comma-"
                  "separated (default sobol)");
@@ -136,6 +139,8 @@ int cmd_report(int argc, char** argv) {
     o.output_dir = output;
     o.entries = entries;
     if (!entries.empty()) (void)report::parse_entries(entries); // exit 2 before rendering
+    (void)report::parse_strategy(reference, "--reference");
+    o.reference = reference;
     o.aa_samplers.clear();
     for (const std::string& name : split_list(aa_samplers)) {
       render::SamplerKind k;

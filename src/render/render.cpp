@@ -144,7 +144,8 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
 
 int alpha_beta_bin(double alpha, double beta) {
   if (!(alpha > 0 && alpha <= kPi / 2 + 1e-12 && std::fabs(beta) <= kPi / 2 + 1e-12)) return -1;
-  const double fa = std::log(std::max(alpha, kAlphaMin) / kAlphaMin) / std::log(kPi / 2 / kAlphaMin);
+  const double fa =
+      std::log(std::max(alpha, kAlphaMin) / kAlphaMin) / std::log(kPi / 2 / kAlphaMin);
   const int i = std::min(kAlphaBins - 1, int(fa * kAlphaBins));
   const int j = std::clamp(int((beta / kPi + 0.5) * kBetaBins), 0, kBetaBins - 1);
   return i * kBetaBins + j;

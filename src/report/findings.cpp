@@ -140,10 +140,10 @@ std::vector<Finding> findings(const ReportResult& res) {
         const double v = cone_relative_variance(alpha_centre(i), beta_centre(j));
         if (n && alpha_centre(i) < kSmallAlpha && v >= 0) vs += double(n) * v, ns += double(n);
       }
-    std::string t = num(100 * ab.small_fraction) + "% of the scene's " +
-                    std::to_string(ab.total) + " (shading point, light) set-ups are caps of " +
-                    "alpha < " + num(kSmallAlpha) + " rad (median alpha " +
-                    num(ab.median_alpha) + " rad); over all set-ups one cone sample's " +
+    std::string t = num(100 * ab.small_fraction) + "% of the scene's " + std::to_string(ab.total) +
+                    " (shading point, light) set-ups are caps of " + "alpha < " + num(kSmallAlpha) +
+                    " rad (median alpha " + num(ab.median_alpha) +
+                    " rad); over all set-ups one cone sample's " +
                     "relative variance at an unoccluded diffuse point averages " +
                     num(ab.mean_cone_relvar) + " (projected: 0)";
     if (ns > 0)
@@ -159,13 +159,13 @@ std::vector<Finding> findings(const ReportResult& res) {
   if (glossy >= 0) {
     const RegionRatios r = region_ratios(res, glossy);
     if (r.any)
-      out.push_back({"glossy_mis",
-                     "Glossy pixels, " + region_head(res, glossy) +
-                         ": the best projected entry's RMSE at equal time is " + verdict_word(r) +
-                         ": " + r.text +
-                         ". With MIS the BSDF samples carry sharp lobes, and a light sample's "
-                         "density follows the cosine over the light, not the lobe: the map "
-                         "does not help where the lobe, not the cosine, varies."});
+      out.push_back(
+          {"glossy_mis", "Glossy pixels, " + region_head(res, glossy) +
+                             ": the best projected entry's RMSE at equal time is " +
+                             verdict_word(r) + ": " + r.text +
+                             ". With MIS the BSDF samples carry sharp lobes, and a light sample's "
+                             "density follows the cosine over the light, not the lobe: the map "
+                             "does not help where the lobe, not the cosine, varies."});
   }
   const int shadow = region_index(res, rd::PixelClass::shadow);
   if (shadow >= 0) {
@@ -202,13 +202,8 @@ nlohmann::ordered_json variance_figure_data(const std::vector<Overlay>& overlays
     for (uint64_t c : o.counts) f.push_back(double(c) / double(total));
     ov.push_back({{"label", o.label}, {"fraction", f}});
   }
-  return {{"title", title},
-          {"alpha", alphas},
-          {"beta", betas},
-          {"cone_relative_variance", v},
-          {"alpha_edges", ae},
-          {"beta_edges", be},
-          {"overlays", ov}};
+  return {{"title", title},    {"alpha", alphas},  {"beta", betas}, {"cone_relative_variance", v},
+          {"alpha_edges", ae}, {"beta_edges", be}, {"overlays", ov}};
 }
 
 } // namespace nusselt::report

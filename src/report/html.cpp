@@ -245,7 +245,8 @@ std::string build_html(const ReportResult& res, const nlohmann::ordered_json& js
        "use against the parallel, radial and hybrid maps of Ure&ntilde;a &amp; Georgiev (EGSR "
        "2018), which sample the light's projected solid angle; each entry is (map, light "
        "selection, sampler), with independent, stratified and Sobol&ndash;Owen samples.</p>\n" +
-       baseline_sentence(res) + "\n"
+       baseline_sentence(res) +
+       "\n"
        "<p><b>What is measured:</b> light transport only. Every camera ray of the reference and "
        "of every compared image goes through its pixel centre (no filter jitter), so two images "
        "differ only by how the light is estimated; that error (RMSE over pixels and RGB, radiance "

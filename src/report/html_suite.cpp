@@ -32,7 +32,9 @@ std::string build_suite_html(const std::vector<SuiteMember>& scenes,
          fmt(row["best_projected_rmse"].get<double>()) + "</td><td>" +
          row["best_cone"].get<std::string>() + "</td><td class=\"num\">" +
          fmt(row["best_cone_rmse"].get<double>()) + "</td><td class=\"num " +
-         (ratio < 0.9999 ? "good" : ratio > 1.0001 ? "bad" : "") +
+         (ratio < 0.9999   ? "good"
+          : ratio > 1.0001 ? "bad"
+                           : "") +
          "\" data-key=\"suite_ratio\">" + fmt(ratio, 3) + "&times;</td></tr>\n";
   }
   h += "</table>\n";
@@ -59,12 +61,12 @@ std::string build_suite_html(const std::vector<SuiteMember>& scenes,
              3) +
          "% of the smallest compared MSE); report time " + fixed(res.total_seconds, 1) +
          " s &middot; <a href=\"" + m.folder + "/index.html\">full page</a></p>\n" +
-         baseline_sentence(res) + "\n<h3>Results at equal time</h3>\n" +
-         results_table(res, true) + "<h3>Best projected against best cone</h3>\n" +
-         verdict_section(res) + "<h3>Each projected entry against cone with the same "
-         "selection</h3>\n" + same_selection_table(res) + "<h3>Where the method pays</h3>\n" +
-         pays_section(res, m.folder + "/") + "<h3>Where it does not</h3>\n" +
-         does_not_section(res);
+         baseline_sentence(res) + "\n<h3>Results at equal time</h3>\n" + results_table(res, true) +
+         "<h3>Best projected against best cone</h3>\n" + verdict_section(res) +
+         "<h3>Each projected entry against cone with the same "
+         "selection</h3>\n" +
+         same_selection_table(res) + "<h3>Where the method pays</h3>\n" +
+         pays_section(res, m.folder + "/") + "<h3>Where it does not</h3>\n" + does_not_section(res);
   }
   h += "</body></html>\n";
   return h;

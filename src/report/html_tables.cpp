@@ -92,10 +92,9 @@ std::string same_selection_table(const ReportResult& res) {
     for (const Entry& x : res.entries)
       if (x.key == q.key) e = &x;
     if (!e) continue;
-    h += "<tr data-key=\"" + q.key + "\">" + entry_cells(*e) + tdn(fmt(q.rmse)) +
-         td(q.cone_key) + tdn(fmt(q.cone_rmse)) +
-         ratio_cell(q.ratio, false, "same_selection_ratio") + ratio_cell(q.efficiency_ratio, true) +
-         "</tr>\n";
+    h += "<tr data-key=\"" + q.key + "\">" + entry_cells(*e) + tdn(fmt(q.rmse)) + td(q.cone_key) +
+         tdn(fmt(q.cone_rmse)) + ratio_cell(q.ratio, false, "same_selection_ratio") +
+         ratio_cell(q.efficiency_ratio, true) + "</tr>\n";
   }
   return h + "</table>\n";
 }
@@ -109,8 +108,9 @@ std::string pays_section(const ReportResult& res, const std::string& prefix) {
       "set-ups from the reference's pass: where they sit on the map is what the method can "
       "gain here.</p>\n";
   if (!res.variance_png.empty())
-    h += "<figure>" + img(prefix + res.variance_png, "cone relative variance over alpha, beta",
-                          "", "style=\"max-width:640px;width:100%\"") +
+    h += "<figure>" +
+         img(prefix + res.variance_png, "cone relative variance over alpha, beta", "",
+             "style=\"max-width:640px;width:100%\"") +
          "</figure>\n";
   for (const Finding& f : res.findings)
     if (f.name == "pays")

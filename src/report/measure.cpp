@@ -319,8 +319,7 @@ void measure(const ReportOptions& o, ReportResult& res) {
   // Error-map colour range (log10 of relative squared error): a 5-decade window whose top
   // is the 99.5th percentile of the cone baseline (independent) at the largest spp.
   const double top = std::max(
-      1e-12,
-      quantile(res.baseline_of(rd::SamplerKind::independent).equal_spp().errors.rse, 0.995));
+      1e-12, quantile(res.baseline_of(rd::SamplerKind::independent).equal_spp().errors.rse, 0.995));
   res.vmax = std::ceil(std::log10(top));
   res.vmin = res.vmax - 5;
 }

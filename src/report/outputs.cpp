@@ -62,9 +62,9 @@ rd::Image class_image(const std::vector<rd::PixelClass>& cls, int W, int H) {
 
 ojson convergence_plots(const ReportResult& res) {
   // Colour: strategy (map and selection); line style and marker: sampler.
-  const char* colours[] = {"tab:red",    "tab:orange", "tab:brown", "tab:olive", "tab:green",
-                           "tab:cyan",   "tab:blue",   "tab:purple", "tab:pink", "tab:gray",
-                           "black",      "gold",       "navy"};
+  const char* colours[] = {"tab:red",  "tab:orange", "tab:brown",  "tab:olive", "tab:green",
+                           "tab:cyan", "tab:blue",   "tab:purple", "tab:pink",  "tab:gray",
+                           "black",    "gold",       "navy"};
   const char* styles[] = {"-", "--", ":"};
   const char* markers[] = {"o", "s", "^"};
   const int spp0 = res.spp_list.front(), spp1 = res.max_spp;

@@ -20,6 +20,17 @@ std::string entry_key(const Strategy& s, rd::SamplerKind sampler) {
   return strategy_key(s) + "_" + rd::sampler_name(sampler);
 }
 
+Strategy parse_strategy(const std::string& item, const std::string& what) {
+  const size_t colon = item.find(':');
+  Strategy st;
+  if (colon == std::string::npos || !parse_map(item.substr(0, colon).c_str(), &st.map) ||
+      !rd::parse_light_selection(item.substr(colon + 1), &st.selection))
+    throw std::invalid_argument(what + ": '" + item + "' is not MAP:SELECTION (maps " +
+                                kMapChoices + "; selections as `nusselt render " +
+                                "--light-selection`)");
+  return st;
+}
+
 std::vector<Strategy> parse_entries(const std::string& text) {
   std::vector<Strategy> out;
   size_t start = 0;
@@ -27,13 +38,7 @@ std::vector<Strategy> parse_entries(const std::string& text) {
     const size_t end = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, end - start);
     start = end + 1;
-    const size_t colon = item.find(':');
-    Strategy st;
-    if (colon == std::string::npos || !parse_map(item.substr(0, colon).c_str(), &st.map) ||
-        !rd::parse_light_selection(item.substr(colon + 1), &st.selection))
-      throw std::invalid_argument("--entries: '" + item + "' is not MAP:SELECTION (maps " +
-                                  kMapChoices + "; selections as `nusselt render " +
-                                  "--light-selection`)");
+    const Strategy st = parse_strategy(item, "--entries");
     bool seen = false;
     for (const Strategy& o : out) seen = seen || (o.map == st.map && o.selection == st.selection);
     if (!seen) out.push_back(st);
@@ -126,7 +131,8 @@ std::shared_ptr<const rd::Scene> plan(const ReportOptions& o, ReportResult& res)
   res.plots = o.plots;
   const int ref_spp = o.reference_spp > 0 ? o.reference_spp : std::max(1024, 16 * res.max_spp);
   res.reference.spp = 2 * std::max(1, ref_spp / 2);
-  res.reference.strategy = {Map::radial, rd::LightSelection::all};
+  res.reference.strategy =
+      parse_strategy(o.reference.empty() ? "radial:all" : o.reference, "--reference");
   res.reference.sampler = rd::SamplerKind::sobol;
   res.reference.pixel_centers = true;
   if (o.antialiased) {
@@ -313,10 +319,10 @@ void render_set(const ReportOptions& o, const rd::Scene& scene, ReportResult& re
       baseline = &e;
   if (!baseline) baseline = &res.entries.front();
   res.time_budget = o.time_budget ? *o.time_budget : baseline->runs.back().seconds;
-  res.time_budget_source =
-      o.time_budget ? "--time-budget"
-                    : "time of " + baseline->key + " (the cheapest cone entry) at " +
-                          std::to_string(max_spp) + " spp";
+  res.time_budget_source = o.time_budget
+                               ? "--time-budget"
+                               : "time of " + baseline->key + " (the cheapest cone entry) at " +
+                                     std::to_string(max_spp) + " spp";
   std::vector<int> planned;
   double units = 0;
   for (const Entry& e : res.entries) {

@@ -82,9 +82,11 @@ SceneReport report_scene(const ReportOptions& o) {
   Progress progress(o.progress);
   progress.message("nusselt report: " + res.scene + " at " + std::to_string(res.width) + "x" +
                    std::to_string(res.height) + ", reference " + std::to_string(res.reference.spp) +
-                   " spp (radial / all / sobol, pixel centres), spp list " +
-                   list_text(res.spp_list) + ", " + std::to_string(res.entries.size()) +
-                   " strategy x sampler entries -> " + out.string());
+                   " spp (" + map_name(res.reference.strategy.map) + " / " +
+                   rd::light_selection_name(res.reference.strategy.selection) +
+                   " / sobol, pixel centres), spp list " + list_text(res.spp_list) + ", " +
+                   std::to_string(res.entries.size()) + " strategy x sampler entries -> " +
+                   out.string());
   render_set(o, *scene, res, progress);
   measure(o, res);
   write_files(o, res, out, progress);

@@ -22,10 +22,11 @@ struct CropRequest {
 };
 
 struct ReportOptions {
-  std::string scene_path;                     // empty: the built-in default scene
-  std::string scene_xml, scene_name;          // a generated scene (replaces scene_path)
-  std::string scene_dir = ".";                // its base folder (relative file names)
-  std::string entries; // "map:selection,..." (parse_entries); empty: kDefaultEntries
+  std::string scene_path;            // empty: the built-in default scene
+  std::string scene_xml, scene_name; // a generated scene (replaces scene_path)
+  std::string scene_dir = ".";       // its base folder (relative file names)
+  std::string entries;               // "map:selection,..." (parse_entries); empty: kDefaultEntries
+  std::string reference = "radial:all";       // the reference's map:selection (sampler: sobol)
   std::map<std::string, std::string> defines; // scene $parameters
   std::string output_dir = "report";
   std::vector<int> spp_list{1, 4, 16, 64};
@@ -34,9 +35,9 @@ struct ReportOptions {
   int reference_spp = 0;             // 0: 16 x the largest spp, at least 1024
   bool antialiased = true;           // also the filter-jittered comparison (secondary)
   std::vector<std::string> aa_samplers{"sobol"}; // its entries: those with these samplers
-  int aa_reference_spp = 0;          // its reference; 0: as reference_spp
-  int width = 0, height = 0;         // 0: the scene's film, longer side at most kDefaultSize
-  int threads = 0;                   // 0: all cores
+  int aa_reference_spp = 0;                      // its reference; 0: as reference_spp
+  int width = 0, height = 0; // 0: the scene's film, longer side at most kDefaultSize
+  int threads = 0;           // 0: all cores
   uint64_t seed = 1;
   bool plots = true;      // matplotlib plots (convergence, error maps, map figures)
   bool keep_data = false; // keep the per-pixel error arrays (.npy) in data/
@@ -64,6 +65,8 @@ struct SuiteScene {
   int width = 0;
   std::vector<int> spp_list;
   int reference_spp = 0;
+  std::string entries;   // empty: the options' (scenes with many lights leave out `all`)
+  std::string reference; // empty: the options'
 };
 
 // The built-in suite (`nusselt report --suite`), its files resolved in scenes_folder().

@@ -28,9 +28,8 @@ struct Strategy {
 // selection added to render::LightSelection is one more line here, e.g. "cone:bvh" or
 // "radial:tree".
 constexpr const char* kDefaultEntries[] = {
-    "cone:all",           "cone:uniform",  "cone:power",
-    "parallel:all",       "radial:all",    "hybrid:all",
-    "parallel:irradiance", "radial:irradiance", "hybrid:irradiance",
+    "cone:all",   "cone:uniform",        "cone:power",        "parallel:all",      "radial:all",
+    "hybrid:all", "parallel:irradiance", "radial:irradiance", "hybrid:irradiance",
 };
 constexpr rd::SamplerKind kSamplers[] = {rd::SamplerKind::independent, rd::SamplerKind::stratified,
                                          rd::SamplerKind::sobol};
@@ -39,6 +38,8 @@ constexpr rd::SamplerKind kSamplers[] = {rd::SamplerKind::independent, rd::Sampl
 // core's parse_map, selections by render::parse_light_selection, so that every map and
 // selection either knows is accepted. Throws std::invalid_argument naming a bad item.
 std::vector<Strategy> parse_entries(const std::string& text);
+// One "map:selection"; `what` names the option in the error.
+Strategy parse_strategy(const std::string& item, const std::string& what);
 // kDefaultEntries.
 std::vector<Strategy> default_strategies();
 
@@ -61,9 +62,9 @@ struct Run {
   uint64_t samples = 0;
   bool files = false; // crops and an EXR are written for it
   ErrorStats stats;
-  double hdr_mse = 0;                   // unclamped
-  std::vector<ErrorStats> crop_stats;   // one per ReportResult::crops
-  std::vector<ErrorStats> region_stats; // one per ReportResult::regions
+  double hdr_mse = 0;                      // unclamped
+  std::vector<ErrorStats> crop_stats;      // one per ReportResult::crops
+  std::vector<ErrorStats> region_stats;    // one per ReportResult::regions
   std::vector<double> region_rmse_vs_cone; // per region: RMSE / the cone baseline's
   // Against the cone baseline of the same sampler (ReportResult::baseline_of) and mode.
   double efficiency = 0, rmse_vs_cone = 0, mse_vs_cone = 0, efficiency_vs_cone = 0;
@@ -144,10 +145,10 @@ struct Finding {
 struct AlphaBeta {
   std::vector<uint64_t> counts; // render::kAlphaBins x render::kBetaBins, alpha major
   uint64_t total = 0;
-  double median_alpha = 0;            // radians
-  double small_fraction = 0;          // alpha < kSmallAlpha
-  double horizon_fraction = 0;        // |beta| < alpha (the cap crosses the horizon)
-  double mean_cone_relvar = 0;        // of one cone sample, over the set-ups (unoccluded)
+  double median_alpha = 0;     // radians
+  double small_fraction = 0;   // alpha < kSmallAlpha
+  double horizon_fraction = 0; // |beta| < alpha (the cap crosses the horizon)
+  double mean_cone_relvar = 0; // of one cone sample, over the set-ups (unoccluded)
 };
 constexpr double kSmallAlpha = 0.05; // radians: "small lights" (about 3 degrees)
 
@@ -171,11 +172,11 @@ struct ReportResult {
   std::optional<Reference> aa_reference; // filter-jittered: the secondary comparison
   std::vector<Entry> entries;
   std::vector<Crop> crops;
-  std::vector<Region> regions;             // empty when the renderer gives no pass
-  std::vector<rd::PixelClass> pixel_class; // the reference's pass (working data)
-  int aa_filter_radius = 2;                // pixels: the emitters' footprint in AA renders
-  std::vector<uint64_t> configurations;    // by nusselt::Configuration value; may be empty
-  std::vector<Verdict> verdicts;          // one per sampler
+  std::vector<Region> regions;               // empty when the renderer gives no pass
+  std::vector<rd::PixelClass> pixel_class;   // the reference's pass (working data)
+  int aa_filter_radius = 2;                  // pixels: the emitters' footprint in AA renders
+  std::vector<uint64_t> configurations;      // by nusselt::Configuration value; may be empty
+  std::vector<Verdict> verdicts;             // one per sampler
   std::vector<SameSelection> same_selection; // one per projected entry with a cone twin
   std::vector<Finding> findings;
   AlphaBeta alpha_beta;

@@ -202,7 +202,8 @@ ojson to_json(const ReportResult& res) {
 
   ojson baselines = ojson::array();
   for (size_t k = 0; k < res.baseline_keys.size() && k < std::size(kSamplers); ++k)
-    baselines.push_back({{"sampler", rd::sampler_name(kSamplers[k])}, {"key", res.baseline_keys[k]}});
+    baselines.push_back(
+        {{"sampler", rd::sampler_name(kSamplers[k])}, {"key", res.baseline_keys[k]}});
   j["baselines"] = baselines;
   ojson rs = ojson::array();
   for (const Entry& e : res.entries) {

@@ -52,15 +52,19 @@ std::string scenes_folder() {
 }
 
 // The built-in suite: (name, source) and its sizes, chosen so that `--suite` stays within
-// 25 minutes on 2 cores (docs/report.md). A generated scene is one line with a generator,
-// e.g. {"many_lights", "", [] { return render::many_lights_scene_xml(1000, 1, false); }, ...}.
+// 25 minutes on 2 cores (docs/report.md). A generated scene is one line with a generator;
+// with many lights, `all` (one shadow ray per light) is left out of the entries and of the
+// reference, e.g.
+//   {"many_lights", "", [] { return render::many_lights_scene_xml(1000, 1, false); }, 160,
+//    {1, 4, 16}, 1024, "cone:uniform,cone:power,radial:irradiance,hybrid:irradiance",
+//    "radial:irradiance"},
 std::vector<SuiteScene> builtin_suite() {
   const std::string dir = scenes_folder() + "/suite/";
   std::vector<SuiteScene> s = {
-      {"default", "", {}, 192, {1, 4, 16}, 512},
-      {"mis_plates", dir + "mis_plates.xml", {}, 192, {1, 4, 16}, 512},
-      {"studio", dir + "studio.xml", {}, 160, {1, 4, 16}, 512},
-      {"low_sun", dir + "low_sun.xml", {}, 192, {1, 4, 16}, 512},
+      {"default", "", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
+      {"mis_plates", dir + "mis_plates.xml", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
+      {"studio", dir + "studio.xml", {}, 240, {1, 4, 16, 64}, 1024, "", ""},
+      {"low_sun", dir + "low_sun.xml", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
       // many_lights: the lead wires render::many_lights_scene_xml here (one line).
   };
   return s;
@@ -88,6 +92,8 @@ std::string run_suite(const ReportOptions& base, const std::vector<SuiteScene>& 
       o.scene_name = name;
       o.scene_path.clear();
     }
+    if (!sc.entries.empty() && base.entries.empty()) o.entries = sc.entries;
+    if (!sc.reference.empty()) o.reference = sc.reference;
     if (!explicit_sizes) {
       if (sc.width > 0) o.width = sc.width, o.height = 0;
       if (!sc.spp_list.empty()) o.spp_list = sc.spp_list;
@@ -110,8 +116,7 @@ std::string run_suite(const ReportOptions& base, const std::vector<SuiteScene>& 
   if (base.plots)
     run_plot_script({"variance", "data/cone_variance.json", "plots/cone_variance.png"},
                     out.string());
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ojson json = suite_json(members, base.command_line, total);
   write_text((out / "results.json").string(),
              json.dump(1, ' ', false, ojson::error_handler_t::replace) + "\n");

@@ -352,7 +352,8 @@ TEST(ReportAlphaBeta, BinsAndSummary) {
   EXPECT_EQ(rd::alpha_beta_bin(1e-6, -kPi / 2), 0); // tiny alphas in the first bin
   for (int i = 0; i < rd::kAlphaBins; ++i) {
     EXPECT_LT(rd::alpha_bin_edge(i), rd::alpha_bin_edge(i + 1));
-    const double a = 1.01 * rd::alpha_bin_edge(i), b = 0.5 * (rd::beta_bin_edge(3) + rd::beta_bin_edge(4));
+    const double a = 1.01 * rd::alpha_bin_edge(i),
+                 b = 0.5 * (rd::beta_bin_edge(3) + rd::beta_bin_edge(4));
     EXPECT_EQ(rd::alpha_beta_bin(a, b), i * rd::kBetaBins + 3);
   }
   EXPECT_NEAR(rd::alpha_bin_edge(rd::kAlphaBins), kPi / 2, 1e-12);
