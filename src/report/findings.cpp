@@ -19,14 +19,11 @@ double beta_centre(int j) {
 }
 
 std::string num(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return num_text(v, digits);
 }
 
 std::string label(const Entry& e) {
-  return std::string(map_name(e.strategy.map)) + " / " +
-         rd::light_selection_name(e.strategy.selection);
+  return strategy_label(e.strategy);
 }
 
 int region_index(const ReportResult& res, rd::PixelClass cls) {
@@ -118,67 +115,63 @@ AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts) {
   return ab;
 }
 
-std::vector<Finding> findings(const ReportResult& res) {
-  std::vector<Finding> out;
-  const AlphaBeta& ab = res.alpha_beta;
-  const int diffuse = region_index(res, rd::PixelClass::diffuse);
-  if (diffuse >= 0) {
-    const RegionRatios r = region_ratios(res, diffuse);
-    if (r.any)
-      out.push_back({"pays", "Unoccluded diffuse pixels, " + region_head(res, diffuse) +
-                                 ": the best projected entry's RMSE at equal time is " +
-                                 verdict_word(r) + ": " + r.text +
-                                 ". There the projected maps' estimate has no variance "
-                                 "from the light at all (exactly 0 for a diffuse point)."});
-  }
-  if (ab.total > 0) {
-    // The cone's relative variance over the small caps alone.
-    double vs = 0, ns = 0;
-    for (int i = 0; i < rd::kAlphaBins; ++i)
-      for (int j = 0; j < rd::kBetaBins; ++j) {
-        const uint64_t n = ab.counts[size_t(i) * rd::kBetaBins + size_t(j)];
-        const double v = cone_relative_variance(alpha_centre(i), beta_centre(j));
-        if (n && alpha_centre(i) < kSmallAlpha && v >= 0) vs += double(n) * v, ns += double(n);
-      }
-    std::string t = num(100 * ab.small_fraction) + "% of the scene's " + std::to_string(ab.total) +
-                    " (shading point, light) set-ups are caps of " + "alpha < " + num(kSmallAlpha) +
-                    " rad (median alpha " + num(ab.median_alpha) +
-                    " rad); over all set-ups one cone sample's " +
-                    "relative variance at an unoccluded diffuse point averages " +
-                    num(ab.mean_cone_relvar) + " (projected: 0)";
-    if (ns > 0)
-      t += ", over the small caps alone " + num(vs / ns) +
-           ": cos(theta) hardly varies over a small cap, so exact projected sampling of it "
-           "removes little, and what is left is visibility and the BSDF";
-    t += ". " + num(100 * ab.horizon_fraction) +
+namespace {
+
+// A region's finding: its share of the pixels, the verdict word and the ratios, and why.
+void region_finding(const ReportResult& res, rd::PixelClass cls, const char* name, const char* head,
+                    const char* why, std::vector<Finding>* out) {
+  const int k = region_index(res, cls);
+  if (k < 0) return;
+  const RegionRatios r = region_ratios(res, k);
+  if (!r.any) return;
+  out->push_back({name, std::string(head) + ", " + region_head(res, k) +
+                            ": the best projected entry's RMSE at equal time is " +
+                            verdict_word(r) + ": " + r.text + ". " + why});
+}
+
+std::string small_lights_text(const AlphaBeta& ab) {
+  // The cone's relative variance over the small caps alone.
+  double vs = 0, ns = 0;
+  for (int i = 0; i < rd::kAlphaBins; ++i)
+    for (int j = 0; j < rd::kBetaBins; ++j) {
+      const uint64_t n = ab.counts[size_t(i) * rd::kBetaBins + size_t(j)];
+      const double v = cone_relative_variance(alpha_centre(i), beta_centre(j));
+      if (n && alpha_centre(i) < kSmallAlpha && v >= 0) vs += double(n) * v, ns += double(n);
+    }
+  std::string t = num(100 * ab.small_fraction) + "% of the scene's " + std::to_string(ab.total) +
+                  " (shading point, light) set-ups are caps of alpha < " + num(kSmallAlpha) +
+                  " rad (median alpha " + num(ab.median_alpha) +
+                  " rad); over all set-ups one cone sample's relative variance at an "
+                  "unoccluded diffuse point averages " +
+                  num(ab.mean_cone_relvar) + " (projected: 0)";
+  if (ns > 0)
+    t += ", over the small caps alone " + num(vs / ns) +
+         ": cos(theta) hardly varies over a small cap, so exact projected sampling of it "
+         "removes little, and what is left is visibility and the BSDF";
+  return t + ". " + num(100 * ab.horizon_fraction) +
          "% of the set-ups cross the horizon (|beta| < alpha), where the cone wastes samples "
          "below it.";
-    out.push_back({"small_lights", t});
-  }
-  const int glossy = region_index(res, rd::PixelClass::glossy);
-  if (glossy >= 0) {
-    const RegionRatios r = region_ratios(res, glossy);
-    if (r.any)
-      out.push_back(
-          {"glossy_mis", "Glossy pixels, " + region_head(res, glossy) +
-                             ": the best projected entry's RMSE at equal time is " +
-                             verdict_word(r) + ": " + r.text +
-                             ". With MIS the BSDF samples carry sharp lobes, and a light sample's "
-                             "density follows the cosine over the light, not the lobe: the map "
-                             "does not help where the lobe, not the cosine, varies."});
-  }
-  const int shadow = region_index(res, rd::PixelClass::shadow);
-  if (shadow >= 0) {
-    const RegionRatios r = region_ratios(res, shadow);
-    if (r.any)
-      out.push_back({"shadow", "Fully shadowed pixels, " + region_head(res, shadow) +
-                                   ": the best projected entry's RMSE at equal time is " +
-                                   verdict_word(r) + ": " + r.text +
-                                   ". Every light sample there is occluded; the error is "
-                                   "visibility (and indirect light), which the map does not "
-                                   "reduce, and equal time gives the cheaper sampler more "
-                                   "samples."});
-  }
+}
+
+} // namespace
+
+std::vector<Finding> findings(const ReportResult& res) {
+  std::vector<Finding> out;
+  region_finding(res, rd::PixelClass::diffuse, "pays", "Unoccluded diffuse pixels",
+                 "There the projected maps' estimate has no variance from the light at all "
+                 "(exactly 0 for a diffuse point).",
+                 &out);
+  if (res.alpha_beta.total > 0) out.push_back({"small_lights", small_lights_text(res.alpha_beta)});
+  region_finding(res, rd::PixelClass::glossy, "glossy_mis", "Glossy pixels",
+                 "With MIS the BSDF samples carry sharp lobes, and a light sample's density "
+                 "follows the cosine over the light, not the lobe: the map does not help where "
+                 "the lobe, not the cosine, varies.",
+                 &out);
+  region_finding(res, rd::PixelClass::shadow, "shadow", "Fully shadowed pixels",
+                 "Every light sample there is occluded; the error is visibility (and indirect "
+                 "light), which the map does not reduce, and equal time gives the cheaper "
+                 "sampler more samples.",
+                 &out);
   return out;
 }
 

@@ -149,14 +149,11 @@ Fit fit(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 std::string num(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return num_text(v, digits);
 }
 
 std::string label(const Entry& e) {
-  return std::string(map_name(e.strategy.map)) + " / " +
-         rd::light_selection_name(e.strategy.selection);
+  return strategy_label(e.strategy);
 }
 
 // Where and why the best projected entry wins or loses at equal time against the best

@@ -1,6 +1,7 @@
 // Phase 1: plan the report and render every image it compares.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -14,6 +15,16 @@ namespace nusselt::report {
 
 std::string strategy_key(const Strategy& s) {
   return std::string(map_name(s.map)) + "_" + rd::light_selection_name(s.selection);
+}
+
+std::string strategy_label(const Strategy& s) {
+  return std::string(map_name(s.map)) + " / " + rd::light_selection_name(s.selection);
+}
+
+std::string num_text(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
 }
 
 std::string entry_key(const Strategy& s, rd::SamplerKind sampler) {

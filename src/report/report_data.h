@@ -43,6 +43,10 @@ Strategy parse_strategy(const std::string& item, const std::string& what);
 // kDefaultEntries.
 std::vector<Strategy> default_strategies();
 
+// "radial / irradiance"
+std::string strategy_label(const Strategy& s);
+// %.*g
+std::string num_text(double v, int digits = 3);
 // "radial_irradiance"
 std::string strategy_key(const Strategy& s);
 // An entry's key in results.json: "radial_irradiance_sobol"

@@ -103,6 +103,21 @@ def chromium_args(chromium, profile):
             "--disable-sync", "--user-data-dir=" + profile, "--virtual-time-budget=5000"]
 
 
+def run_report(cmd, folder, what):
+    """Runs `nusselt report ...`; returns the page, its results.json and the parsed page."""
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(r.stdout, end="")
+    if r.returncode != 0:
+        fail("%s exited %d" % (what, r.returncode))
+    with open(os.path.join(folder, "index.html"), encoding="utf-8") as f:
+        page = f.read()
+    with open(os.path.join(folder, "results.json")) as f:
+        res = json.load(f)
+    p = Refs()
+    p.feed(page)
+    return page, res, p
+
+
 def browser_check(chromium, index, imgs, shot):
     """Headless Chromium: the page's own check (every image loads, no script or console
     error), then a screenshot."""
@@ -156,19 +171,9 @@ def main():
     t0 = time.time()
     cmd = [a.nusselt, "report", "--width", "64", "--height", "48", "--spp-list", "1,2,4",
            "--ref-spp", "64", "--threads", "2", "-q", "-o", report]
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    print(r.stdout, end="")
-    if r.returncode != 0:
-        fail("nusselt report exited %d" % r.returncode)
+    page, res, p = run_report(cmd, report, "nusselt report")
     print("report took %.1f s" % (time.time() - t0))
-
     index = os.path.join(report, "index.html")
-    with open(index, encoding="utf-8") as f:
-        page = f.read()
-    with open(os.path.join(report, "results.json")) as f:
-        res = json.load(f)
-    p = Refs()
-    p.feed(page)
     # Every local link and image exists.
     missing = []
     for ref in p.refs:
@@ -251,17 +256,8 @@ def main():
     cmd = [a.nusselt, "report"] + scenes + [
         "--width", "48", "--spp-list", "1,2", "--ref-spp", "32", "--no-antialiased",
         "--threads", "2", "-q", "-o", suite]
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    print(r.stdout, end="")
-    if r.returncode != 0:
-        fail("nusselt report SCENE SCENE exited %d" % r.returncode)
+    spage, sres, sp = run_report(cmd, suite, "nusselt report SCENE SCENE")
     sindex = os.path.join(suite, "index.html")
-    with open(sindex, encoding="utf-8") as f:
-        spage = f.read()
-    with open(os.path.join(suite, "results.json")) as f:
-        sres = json.load(f)
-    sp = Refs()
-    sp.feed(spage)
     for ref in sp.refs:
         if not re.match(r"^(data:|#)", ref) and not os.path.exists(os.path.join(suite, ref)):
             fail("suite page: broken reference %s" % ref)
