@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nusselt/cap_geometry.h>
+
 #include "report/cone_variance.h"
 
 namespace nusselt::report {
@@ -82,12 +84,13 @@ const Entry* best_projected(const ReportResult& res, rd::SamplerKind sampler) {
   return best;
 }
 
-AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts) {
+AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts,
+                               const std::vector<uint64_t>& configurations) {
   AlphaBeta ab;
   ab.counts = counts;
   if (counts.size() != size_t(rd::kAlphaBins) * rd::kBetaBins) return ab;
   std::vector<uint64_t> per_alpha(rd::kAlphaBins, 0);
-  double small = 0, horizon = 0, var_sum = 0, var_n = 0;
+  double small = 0, var_sum = 0, var_n = 0;
   for (int i = 0; i < rd::kAlphaBins; ++i)
     for (int j = 0; j < rd::kBetaBins; ++j) {
       const uint64_t n = counts[size_t(i) * rd::kBetaBins + size_t(j)];
@@ -96,13 +99,20 @@ AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts) {
       per_alpha[size_t(i)] += n;
       const double a = alpha_centre(i), b = beta_centre(j);
       if (a < kSmallAlpha) small += double(n);
-      if (std::fabs(b) < a) horizon += double(n);
       const double v = cone_relative_variance(a, b);
       if (v >= 0) var_sum += double(n) * v, var_n += double(n);
     }
   if (!ab.total) return ab;
   ab.small_fraction = small / double(ab.total);
-  ab.horizon_fraction = horizon / double(ab.total);
+  uint64_t all = 0;
+  for (uint64_t c : configurations) all += c;
+  const auto at = [&](Configuration c) {
+    return size_t(c) < configurations.size() ? configurations[size_t(c)] : 0;
+  };
+  const uint64_t seen = all - at(Configuration::invisible) - at(Configuration::invalid);
+  ab.horizon_fraction =
+      seen > 0 ? double(at(Configuration::ellipse_lune) + at(Configuration::lune)) / double(seen)
+               : 0;
   ab.mean_cone_relvar = var_n > 0 ? var_sum / var_n : 0;
   uint64_t acc = 0;
   for (int i = 0; i < rd::kAlphaBins; ++i) {
@@ -142,15 +152,15 @@ std::string small_lights_text(const AlphaBeta& ab) {
                   " (shading point, light) set-ups are caps of alpha < " + num(kSmallAlpha) +
                   " rad (median alpha " + num(ab.median_alpha) +
                   " rad); over all set-ups one cone sample's relative variance at an "
-                  "unoccluded diffuse point averages " +
+                  "unoccluded diffuse point averages (at the histogram's bin centres) " +
                   num(ab.mean_cone_relvar) + " (projected: 0)";
   if (ns > 0)
     t += ", over the small caps alone " + num(vs / ns) +
          ": cos(theta) hardly varies over a small cap, so exact projected sampling of it "
          "removes little, and what is left is visibility and the BSDF";
   return t + ". " + num(100 * ab.horizon_fraction) +
-         "% of the set-ups cross the horizon (|beta| < alpha), where the cone wastes samples "
-         "below it.";
+         "% of the visible set-ups cross the horizon (ellipse + lune and lune), where the cone "
+         "wastes samples below it.";
 }
 
 } // namespace

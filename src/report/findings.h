@@ -15,10 +15,13 @@ namespace nusselt::report {
 // The best projected entry of a sampler at equal time (null: none).
 const Entry* best_projected(const ReportResult& res, rd::SamplerKind sampler);
 
-// Totals, median alpha, the small-cap and horizon-crossing fractions and the set-ups'
-// mean relative variance of one cone sample, from a render::RenderResult::alpha_beta
-// histogram (bin centres; empty counts give zeros).
-AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts);
+// Totals, median alpha, the small-cap fraction and the set-ups' mean relative variance of
+// one cone sample, from a render::RenderResult::alpha_beta histogram (at bin centres: the
+// beta bins are 5 degrees wide, too coarse for the narrow horizon band of small caps); the
+// horizon-crossing fraction exactly, from the configuration counts (ellipse + lune and
+// lune). Empty counts give zeros.
+AlphaBeta summarize_alpha_beta(const std::vector<uint64_t>& counts,
+                               const std::vector<uint64_t>& configurations);
 
 // Needs measure()'s regions, baselines and verdicts.
 std::vector<Finding> findings(const ReportResult& res);

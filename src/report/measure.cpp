@@ -310,7 +310,7 @@ void measure(const ReportOptions& o, ReportResult& res) {
   for (size_t k = 0; k < std::size(kSamplers); ++k)
     if (!res.baseline_keys[k].empty()) res.verdicts.push_back(verdict(res, kSamplers[k]));
   res.same_selection = same_selection(res);
-  res.alpha_beta = summarize_alpha_beta(res.alpha_beta.counts);
+  res.alpha_beta = summarize_alpha_beta(res.alpha_beta.counts, res.configurations);
   res.findings = findings(res);
 
   // Error-map colour range (log10 of relative squared error): a 5-decade window whose top

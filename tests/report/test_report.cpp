@@ -360,10 +360,11 @@ TEST(ReportAlphaBeta, BinsAndSummary) {
   std::vector<uint64_t> counts(size_t(rd::kAlphaBins) * rd::kBetaBins, 0);
   counts[size_t(rd::alpha_beta_bin(0.01, 0.8))] = 30; // small, above the horizon
   counts[size_t(rd::alpha_beta_bin(0.5, 0.05))] = 10; // large, across it
-  const AlphaBeta ab = summarize_alpha_beta(counts);
+  // invalid, invisible, ellipse, ellipse_lune, lune, inside: 4 of the 10 visible cross.
+  const AlphaBeta ab = summarize_alpha_beta(counts, {0, 5, 6, 3, 1, 0});
   EXPECT_EQ(ab.total, 40u);
   EXPECT_NEAR(ab.small_fraction, 0.75, 1e-12);
-  EXPECT_NEAR(ab.horizon_fraction, 0.25, 1e-12);
+  EXPECT_NEAR(ab.horizon_fraction, 0.4, 1e-12);
   EXPECT_LT(ab.median_alpha, kSmallAlpha);
   EXPECT_GT(ab.mean_cone_relvar, 0);
 }
