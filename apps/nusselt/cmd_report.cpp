@@ -138,8 +138,12 @@ int cmd_report(int argc, char** argv) {
       throw cli::UsageError("give scene files or --suite, not both");
     o.output_dir = output;
     o.entries = entries;
-    if (!entries.empty()) (void)report::parse_entries(entries); // exit 2 before rendering
-    (void)report::parse_strategy(reference, "--reference");
+    try { // exit 2 before rendering
+      if (!entries.empty()) (void)report::parse_entries(entries);
+      (void)report::parse_strategy(reference, "--reference");
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(e.what());
+    }
     o.reference = reference;
     o.aa_samplers.clear();
     for (const std::string& name : split_list(aa_samplers)) {

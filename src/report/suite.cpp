@@ -61,10 +61,12 @@ std::string scenes_folder() {
 std::vector<SuiteScene> builtin_suite() {
   const std::string dir = scenes_folder() + "/suite/";
   std::vector<SuiteScene> s = {
-      {"default", "", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
-      {"mis_plates", dir + "mis_plates.xml", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
-      {"studio", dir + "studio.xml", {}, 240, {1, 4, 16, 64}, 1024, "", ""},
-      {"low_sun", dir + "low_sun.xml", {}, 256, {1, 4, 16, 64}, 1024, "", ""},
+      // Reference 1536 spp: at 1024 mis_plates' and studio's were 5.4 % and 5.1 % of the
+      // smallest compared MSE (the default's 4.6 %, low_sun's 4.8 %).
+      {"default", "", {}, 256, {1, 4, 16, 64}, 1536, "", ""},
+      {"mis_plates", dir + "mis_plates.xml", {}, 256, {1, 4, 16, 64}, 1536, "", ""},
+      {"studio", dir + "studio.xml", {}, 240, {1, 4, 16, 64}, 1536, "", ""},
+      {"low_sun", dir + "low_sun.xml", {}, 256, {1, 4, 16, 64}, 1536, "", ""},
       // many_lights: the lead wires render::many_lights_scene_xml here (one line).
   };
   return s;

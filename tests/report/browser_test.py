@@ -168,6 +168,17 @@ def main():
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     report = os.path.join(out, "report")
+    # Bad entries, reference or samplers: one error line naming the item, exit 2, nothing
+    # rendered.
+    for bad, word in ((["--entries", "cone:bogus"], "cone:bogus"),
+                      (["--entries", "radial:all"], "cone entry"),
+                      (["--reference", "radial:xx"], "radial:xx"),
+                      (["--aa-samplers", "foo"], "foo"),
+                      (["--suite", "a.xml"], "not both")):
+        r = subprocess.run([a.nusselt, "report"] + bad + ["-q", "-o", report],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if r.returncode != 2 or word not in r.stderr or os.path.exists(report):
+            fail("%s: exit %d, %r" % (bad, r.returncode, r.stderr))
     t0 = time.time()
     cmd = [a.nusselt, "report", "--width", "64", "--height", "48", "--spp-list", "1,2,4",
            "--ref-spp", "64", "--threads", "2", "-q", "-o", report]
