@@ -225,8 +225,9 @@ def main():
                                    ("parallel", "irradiance"), ("radial", "irradiance"),
                                    ("hybrid", "irradiance"))
             for x in ("independent", "stratified", "sobol")]
-    if combos[:len(want)] != want:
-        fail("results are %s, expected %s first" % (combos, want))
+    # (selections added to the defaults later, e.g. bvh and tree, may sit between them)
+    if combos[0][0] != "cone" or [c for c in combos if c in want] != want:
+        fail("results are %s, expected %s in this order, cone first" % (combos, want))
     # The page says what is measured, names the baseline, and gives both equal-time
     # verdicts of every sampler with their ratios (also when projected sampling does not win).
     if "light transport only" not in page or not res["reference"]["pixel_centers"]:

@@ -211,16 +211,22 @@ TEST(ReportJson, KeepsTheKeysAndAddsSelection) {
   o.crop_count = 1;
   measure(o, res);
   const auto j = to_json(res);
-  ASSERT_EQ(j.at("results").size(), 27u);
+  ASSERT_EQ(j.at("results").size(), 3 * std::size(kDefaultEntries));
+  auto result = [&](const std::string& key) {
+    for (const auto& r : j.at("results"))
+      if (r.at("key") == key) return r;
+    ADD_FAILURE() << "no " << key;
+    return j.at("results").at(0);
+  };
   const auto& first = j.at("results").at(0);
   EXPECT_EQ(first.at("strategy"), "cone");
   EXPECT_EQ(first.at("selection"), "all");
   EXPECT_EQ(first.at("sampler"), "independent");
   EXPECT_EQ(first.at("equal_spp").at("rmse_vs_cone"), 1.0);
-  const auto& power = j.at("results").at(6); // cone / power / independent
+  const auto power = result("cone_power_independent");
   EXPECT_EQ(power.at("key"), "cone_power_independent");
   EXPECT_NEAR(power.at("equal_time").at("rmse_vs_cone").get<double>(), 0.1 / 0.06, 1e-5);
-  const auto& rad = j.at("results").at(21); // radial / irradiance / independent
+  const auto rad = result("radial_irradiance_independent");
   EXPECT_EQ(rad.at("key"), "radial_irradiance_independent");
   EXPECT_NEAR(rad.at("equal_time").at("rmse_vs_cone").get<double>(), 0.05 / 0.06, 1e-5);
   EXPECT_EQ(j.at("baselines").at(1).at("key"), "cone_all_stratified");
