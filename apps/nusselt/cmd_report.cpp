@@ -86,7 +86,7 @@ int cmd_report(int argc, char** argv) {
                  "comma-separated MAP:SELECTION entries, e.g. cone:all,radial:irradiance (maps "
                  "cone|parallel|radial|hybrid; selections as `nusselt render "
                  "--light-selection`); at least one cone entry. Default: cone with "
-                 "all/uniform/power, parallel/radial/hybrid with all/irradiance");
+                 "all/uniform/power/bvh, parallel/radial/hybrid with all/irradiance");
   app.add_option("--reference", reference,
                  "the reference's MAP:SELECTION (Sobol sampler, pixel centres; default "
                  "radial:all; with many lights e.g. radial:irradiance)");
