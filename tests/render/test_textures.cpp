@@ -114,6 +114,37 @@ TEST(Bitmap, BadFilesNameTheProblem) {
   }
 }
 
+// The bytes written to path must be refused with `why` in the message.
+void expect_refused(const std::string& name, const std::string& bytes, const std::string& why) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  ASSERT_TRUE(out);
+  std::fwrite(bytes.data(), 1, bytes.size(), out);
+  std::fclose(out);
+  nr::Texture t;
+  try {
+    nr::load_bitmap(&t, path, false, "scene.xml:3");
+    FAIL() << name << ": no error";
+  } catch (const nr::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  }
+}
+
+// Fuzzer findings: Debian's stb_image loops for ever on a zero-length literal run in an
+// HDR scanline (and on the zeros it reads past a truncated one), and its 16-bit PNM path
+// overran its buffer; both are refused before stb decodes.
+TEST(Bitmap, HdrRunOfLengthZeroAndOtherFormatsAreRefused) {
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 16\n";
+  std::string zero_run = header + std::string("\x02\x02\x00\x10", 4);
+  zero_run += std::string(1, '\x00') + std::string(60, '\x01');
+  expect_refused("zero_run.hdr", zero_run, "run of length 0");
+  std::string cut = header + std::string("\x02\x02\x00\x10", 4) + "\x90\x01\x90";
+  cut += std::string(40, '\x01');
+  expect_refused("cut_rle.hdr", cut, "truncated image");
+  expect_refused("image.pgm", "P5\n4 4\n65535\n" + std::string(32, '\x07'),
+                 "not a PNG, JPEG or Radiance HDR file");
+}
+
 TEST(Checkerboard, Mitsubas_rule) {
   nr::Texture t;
   t.color0 = nr::Rgb(1), t.color1 = nr::Rgb(0);

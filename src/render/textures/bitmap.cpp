@@ -53,6 +53,54 @@ struct HdrReader {
   }
 };
 
+// The fewest bytes a complete Radiance HDR of w x h texels has after its header: stb reads
+// scanlines of 8 to 32767 texels run-length encoded (4 bytes, then per channel at least 2
+// bytes per 127 texels), others flat (4 bytes a texel). A shorter file is truncated, found
+// before decoding: stb would spend seconds decoding zeros for a lying header.
+size_t hdr_min_bytes(int w, int h) {
+  const size_t flat = 4 * size_t(w), rle = 4 + 8 * ((size_t(w) + 126) / 127);
+  return size_t(h) * (w >= 8 && w < 32768 ? std::min(flat, rle) : flat);
+}
+
+enum class HdrRuns { ok, truncated, corrupt };
+
+// Walks the run-length encoded scanlines of a Radiance HDR as stb decodes them, before stb
+// does: Debian's stb_image loops for ever on a literal run of length 0, which is also what
+// it reads past the end of a truncated file (missing bytes read as 0).
+HdrRuns check_hdr_runs(const std::string& b, int w, int h) {
+  size_t pos = b.find("\n\n");
+  if (pos == std::string::npos || (pos = b.find('\n', pos + 2)) == std::string::npos)
+    return HdrRuns::truncated;
+  ++pos;                                       // the first scanline, after the resolution line
+  if (w < 8 || w >= 32768) return HdrRuns::ok; // flat: stb reads 4 bytes a texel
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(b[i]); };
+  for (int y = 0; y < h; ++y) {
+    if (pos + 4 > b.size()) return HdrRuns::truncated;
+    if (byte(pos) != 2 || byte(pos + 1) != 2 || (byte(pos + 2) & 0x80)) return HdrRuns::ok;
+    if (((byte(pos + 2) << 8) | byte(pos + 3)) != w) return HdrRuns::ok; // stb's own error
+    pos += 4;
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < w;) {
+        if (pos >= b.size()) return HdrRuns::truncated;
+        int count = byte(pos++);
+        const bool run = count > 128;
+        if (run) count -= 128;
+        if (count == 0) return HdrRuns::corrupt;
+        if (count > w - i) return HdrRuns::ok; // stb's own error
+        pos += run ? 1 : size_t(count);
+        i += count;
+      }
+  }
+  return HdrRuns::ok;
+}
+
+// The formats the docs promise (PNG, JPEG, Radiance HDR), by their signatures: stb reads
+// others too (PNM, BMP, TGA, ...), and its 16-bit PNM path returned fewer bytes than asked.
+bool known_stb_format(const std::string& b) {
+  return b.rfind("\x89PNG\r\n\x1a\n", 0) == 0 || b.rfind("\xff\xd8\xff", 0) == 0 ||
+         b.rfind("#?RADIANCE", 0) == 0 || b.rfind("#?RGBE", 0) == 0;
+}
+
 float* load_hdr(const stbi_uc* data, size_t len, int* w, int* h, int* ch, bool* truncated) {
   HdrReader r{data, len};
   const stbi_io_callbacks io{HdrReader::read, HdrReader::skip, HdrReader::eof};
@@ -72,6 +120,7 @@ void load_with_stb(Texture* t, const std::string& path, bool raw, const std::str
   const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   if (bytes.empty()) fail("empty file");
   if (bytes.size() > size_t(1) << 31) fail("file too large");
+  if (!known_stb_format(bytes)) fail("not a PNG, JPEG or Radiance HDR file");
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int len = int(bytes.size());
   int w = 0, h = 0, ch = 0;
@@ -84,6 +133,12 @@ void load_with_stb(Texture* t, const std::string& path, bool raw, const std::str
   const bool wide = stbi_is_16_bit_from_memory(data, len);
   std::unique_ptr<void, void (*)(void*)> pixels(nullptr, stbi_image_free);
   bool truncated = false;
+  if (hdr && bytes.size() < hdr_min_bytes(w, h)) fail("truncated image");
+  if (hdr) {
+    const HdrRuns runs = check_hdr_runs(bytes, w, h);
+    if (runs == HdrRuns::truncated) fail("truncated image");
+    if (runs == HdrRuns::corrupt) fail("corrupt run-length data (a run of length 0)");
+  }
   if (hdr)
     pixels.reset(load_hdr(data, bytes.size(), &w, &h, &ch, &truncated));
   else if (wide)
