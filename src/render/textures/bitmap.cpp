@@ -53,30 +53,26 @@ struct HdrReader {
   }
 };
 
-// The fewest bytes a complete Radiance HDR of w x h texels has after its header: stb reads
-// scanlines of 8 to 32767 texels run-length encoded (4 bytes, then per channel at least 2
-// bytes per 127 texels), others flat (4 bytes a texel). A shorter file is truncated, found
-// before decoding: stb would spend seconds decoding zeros for a lying header.
-size_t hdr_min_bytes(int w, int h) {
-  const size_t flat = 4 * size_t(w), rle = 4 + 8 * ((size_t(w) + 126) / 127);
-  return size_t(h) * (w >= 8 && w < 32768 ? std::min(flat, rle) : flat);
-}
-
 enum class HdrRuns { ok, truncated, corrupt };
 
-// Walks the run-length encoded scanlines of a Radiance HDR as stb decodes them, before stb
-// does: Debian's stb_image loops for ever on a literal run of length 0, which is also what
-// it reads past the end of a truncated file (missing bytes read as 0).
+// Walks the scanlines of a Radiance HDR as stb decodes them, before stb does: Debian's
+// stb_image loops for ever on a literal run of length 0, which is also what it reads past
+// the end of a truncated file (missing bytes read as 0), and decodes zeros for seconds
+// under a lying header. stb reads scanlines of 8 to 32767 texels run-length encoded, others
+// (and every scanline from the first that is not encoded) flat, 4 bytes a texel.
 HdrRuns check_hdr_runs(const std::string& b, int w, int h) {
   size_t pos = b.find("\n\n");
   if (pos == std::string::npos || (pos = b.find('\n', pos + 2)) == std::string::npos)
     return HdrRuns::truncated;
-  ++pos;                                       // the first scanline, after the resolution line
-  if (w < 8 || w >= 32768) return HdrRuns::ok; // flat: stb reads 4 bytes a texel
+  ++pos; // the first scanline, after the resolution line
+  const auto flat_rest = [&](int y) {
+    return b.size() - pos >= 4 * size_t(w) * size_t(h - y) ? HdrRuns::ok : HdrRuns::truncated;
+  };
+  if (w < 8 || w >= 32768) return flat_rest(0);
   const auto byte = [&](size_t i) { return static_cast<unsigned char>(b[i]); };
   for (int y = 0; y < h; ++y) {
     if (pos + 4 > b.size()) return HdrRuns::truncated;
-    if (byte(pos) != 2 || byte(pos + 1) != 2 || (byte(pos + 2) & 0x80)) return HdrRuns::ok;
+    if (byte(pos) != 2 || byte(pos + 1) != 2 || (byte(pos + 2) & 0x80)) return flat_rest(y);
     if (((byte(pos + 2) << 8) | byte(pos + 3)) != w) return HdrRuns::ok; // stb's own error
     pos += 4;
     for (int k = 0; k < 4; ++k)
@@ -133,7 +129,6 @@ void load_with_stb(Texture* t, const std::string& path, bool raw, const std::str
   const bool wide = stbi_is_16_bit_from_memory(data, len);
   std::unique_ptr<void, void (*)(void*)> pixels(nullptr, stbi_image_free);
   bool truncated = false;
-  if (hdr && bytes.size() < hdr_min_bytes(w, h)) fail("truncated image");
   if (hdr) {
     const HdrRuns runs = check_hdr_runs(bytes, w, h);
     if (runs == HdrRuns::truncated) fail("truncated image");
